@@ -105,7 +105,14 @@ void expose_model_double_helical(py::module_& m) {
                                 "thermal"_a = t.thermal, "mixed"_a = t.mixed, "load_tolerance"_a = t.load_tolerance,
                                 "max_iterations"_a = t.max_iterations, "relaxation"_a = t.relaxation,
                                 "ehl_levels"_a = t.ehl_levels, "ehl_coarse_intervals_x"_a = t.ehl_coarse_intervals_x,
-                                "ehl_relaxation"_a = t.ehl_relaxation);
+                                "ehl_relaxation"_a = t.ehl_relaxation, "ehl_inlet"_a = t.ehl_inlet,
+                                "ehl_outlet"_a = t.ehl_outlet, "ehl_side_margin"_a = t.ehl_side_margin,
+                                "ehl_min_coarse_intervals_minor_axis"_a = t.ehl_min_coarse_intervals_minor_axis,
+                                "ehl_min_fine_intervals_minor_axis"_a = t.ehl_min_fine_intervals_minor_axis,
+                                "ehl_size_by_minor_axis"_a = t.ehl_size_by_minor_axis,
+                                "ehl_adaptive_load_relaxation"_a = t.ehl_adaptive_load_relaxation,
+                                "ehl_max_cycles_per_level"_a = t.ehl_max_cycles_per_level,
+                                "contact_maps"_a = t.contact_maps);
             })
         .def_property_readonly("wear", [](const DoubleHelicalCase& c) {
                 py::list stages;

@@ -125,3 +125,35 @@ def test_the_python_case_file_loads_validates_and_edits():
     with pytest.raises(tribodyn.InputError, match="ring"):  # 99 != 28 + 2 x 36: named by the C++ schema
         case.replace({"gear_set.sun_teeth": 28})
     assert case.replace({"tribology.positions": 5}).edits == (("tribology.positions", 5),)
+
+
+def test_the_numerical_contact_takes_the_data_files_ehl_grid_and_solver_keys():
+    # The shipped data's numerical configuration (docs/ehl.md "Double-helical tooth contacts") must reach the
+    # EHL case: every tribology.ehl_* key appears in the generated [grid] / [solver] tables with its value.
+    import tomllib
+
+    root = Path(__file__).resolve().parents[2]
+    full = dh_model.load_data(str(root / "cases" / "data" / "double_helical_planetary.toml"))
+    t = full.tribology
+    ehl = tomllib.loads(contacts.ehl_case_text(full, full.roughness.sigma_m, True))
+    for table, key in (("grid", "inlet"), ("grid", "outlet"), ("grid", "side_margin"),
+                       ("grid", "min_coarse_intervals_minor_axis"), ("grid", "min_fine_intervals_minor_axis"),
+                       ("grid", "size_by_minor_axis"), ("grid", "levels"), ("grid", "coarse_intervals_x"),
+                       ("solver", "adaptive_load_relaxation"), ("solver", "max_cycles_per_level"),
+                       ("solver", "relaxation")):
+        assert ehl[table][key] == t[f"ehl_{key}"], key
+    assert t["ehl_size_by_minor_axis"] and t["ehl_min_fine_intervals_minor_axis"] == 11.0
+    contacts.contact_model(full, "numerical")  # the C++ [ehl] schema accepts it
+    bad = full.text.replace("ehl_inlet = 2.5", "ehl_inlet = 0.1")
+    with pytest.raises(tribodyn.InputError, match="tribology.ehl_inlet"):
+        dh_model.parse_data(bad, "edited data")
+
+
+def test_the_history_records_how_far_the_friction_is_from_the_models(coupled):
+    # The run of iteration k uses the relaxed friction; the contact model's at its loads differs from it by
+    # friction_change. After the first iteration from the model itself (taken whole, no relaxation towards a
+    # start guess of another model) the difference is small: the loads, and so mu, hardly move.
+    _, point = coupled
+    changes = [h["friction_change"] for h in point.history]
+    assert np.all(np.isfinite(changes))
+    assert changes[-1] < 0.05, changes

@@ -103,6 +103,15 @@ std::vector<KeySpec> make_schema() {
         k::integer("tribology.ehl_levels", "multigrid levels of the numerical EHL solves", "4", 2, 7),
         k::integer("tribology.ehl_coarse_intervals_x", "intervals of the coarsest EHL grid along x", "16", 4, 64),
         k::choice("tribology.ehl_relaxation", "EHL relaxation: x-line (long ellipses) or point", "\"xline\"", {"xline", "point"}),
+        k::number("tribology.ehl_inlet", "Hertz half-widths", "EHL domain starts at x = -inlet", "4.5", 0.5, 50.0),
+        k::number("tribology.ehl_outlet", "Hertz half-widths", "EHL domain ends at x = +outlet", "1.5", 0.5, 20.0),
+        k::number("tribology.ehl_side_margin", "Hertz half-widths", "EHL domain half-width in y beyond the Hertz b", "1.5", 0.25, 20.0),
+        k::number("tribology.ehl_min_coarse_intervals_minor_axis", "-", "coarsest EHL grid intervals across the minor Hertz semi-axis (0: off)", "0", 0.0, 64.0),
+        k::number("tribology.ehl_min_fine_intervals_minor_axis", "-", "finest EHL grid intervals across the minor Hertz semi-axis (0: off)", "0", 0.0, 1024.0),
+        k::flag("tribology.ehl_size_by_minor_axis", "refine the EHL grid until the two minima hold (else an error)", "false"),
+        k::flag("tribology.ehl_adaptive_load_relaxation", "EHL: scale the film-constant step at gear loads", "false"),
+        k::integer("tribology.ehl_max_cycles_per_level", "EHL multigrid cycles allowed per grid", "12", 1, 200),
+        k::flag("tribology.contact_maps", "pressure / film / temperature maps of the most loaded contact (numerical EHL)", "true"),
         k::flag("wear.enabled", "run the wear update steps", "true"),
         k::positive("wear.update_cycles", "cycles", "c_k: sun cycles per wear update step"),
         k::positive("wear.total_cycles", "cycles", "sun cycles to run"),
@@ -277,6 +286,15 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
     t.ehl_levels = I("tribology.ehl_levels");
     t.ehl_coarse_intervals_x = I("tribology.ehl_coarse_intervals_x");
     t.ehl_relaxation = S("tribology.ehl_relaxation");
+    t.ehl_inlet = N("tribology.ehl_inlet");
+    t.ehl_outlet = N("tribology.ehl_outlet");
+    t.ehl_side_margin = N("tribology.ehl_side_margin");
+    t.ehl_min_coarse_intervals_minor_axis = N("tribology.ehl_min_coarse_intervals_minor_axis");
+    t.ehl_min_fine_intervals_minor_axis = N("tribology.ehl_min_fine_intervals_minor_axis");
+    t.ehl_size_by_minor_axis = B("tribology.ehl_size_by_minor_axis");
+    t.ehl_adaptive_load_relaxation = B("tribology.ehl_adaptive_load_relaxation");
+    t.ehl_max_cycles_per_level = I("tribology.ehl_max_cycles_per_level");
+    t.contact_maps = B("tribology.contact_maps");
 
     auto& w = c.wear;
     w.enabled = B("wear.enabled");

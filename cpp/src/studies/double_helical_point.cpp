@@ -148,6 +148,20 @@ std::string residuals_text(const std::vector<CouplingIteration>& h) {
     return s + "]";
 }
 
+// Largest relative difference between the friction the run used and the contact model's at its loads.
+double friction_change(const DoubleHelicalPoint& p) {
+    double change = 0.0;
+    for (int i = 0; i < 2; ++i) {
+        double largest = 1e-300, diff = 0.0;
+        for (size_t j = 0; j < p.mu[i].size(); ++j) {
+            largest = std::max(largest, std::abs(p.contacts[i][j].friction_coefficient));
+            diff = std::max(diff, std::abs(p.contacts[i][j].friction_coefficient - p.mu[i][j]));
+        }
+        change = std::max(change, diff / largest);
+    }
+    return change;
+}
+
 }  // namespace
 
 DoubleHelicalPoint couple_double_helical_point(const DoubleHelicalCase& c, DoubleHelicalPlanetaryModel& m,
@@ -204,13 +218,17 @@ DoubleHelicalPoint couple_double_helical_point(const DoubleHelicalCase& c, Doubl
         h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         h.mean_mu = 0.5 * (mean(p.mu[0]) + mean(p.mu[1]));
         h.mean_line_load_N_m = 0.5 * (mean(p.q_mean_N_m[0]) + mean(p.q_mean_N_m[1]));
+        h.friction_change = fixed_mu ? std::numeric_limits<double>::quiet_NaN() : friction_change(p);
         p.history.push_back(h);
         // Converged when the load stopped changing under friction from the contact model itself (a start
         // guess from another model does not count: the loads hardly depend on mu).
         const bool from_model = !(analytical_start && (k == 1 || (k == 2 && start_model != contact)));
         if (fixed_mu || (residual < t.load_tolerance && from_model)) return p;
         previous = p.q_mean_N_m;
-        const double omega = analytical_start && k == 1 ? 1.0 : t.relaxation;
+        // No relaxation towards a start guess: the first friction from the analytical start, and the first
+        // from the contact model itself when the start came from another model, are taken whole.
+        const bool first_from_model = analytical_start && k == (start_model == contact ? 1 : 2);
+        const double omega = (analytical_start && k == 1) || first_from_model ? 1.0 : t.relaxation;
         for (auto type : kTypes) {
             const int i = int(type);
             std::vector<double> dT(p.x_m[i].size());

@@ -59,17 +59,20 @@ void add_point(ResultSet& s, const DoubleHelicalPoint& p, const dynamics::Double
     }
     s.dimension("iteration", p.history.size());
     std::vector<long long> it;
-    std::vector<double> res, sec, mu;
+    std::vector<double> res, sec, mu, dmu;
     for (const auto& h : p.history) {
         it.push_back(h.iteration);
         res.push_back(h.residual);
         sec.push_back(h.seconds);
         mu.push_back(h.mean_mu);
+        dmu.push_back(h.friction_change);
     }
     s.add_integers("iteration", {"iteration"}, it, "", "");
     s.add("convergence_residual", {"iteration"}, res, "1", "relative change of the mean dynamic line load");
     s.add("iteration_seconds", {"iteration"}, sec, "s", "");
     s.add("iteration_mean_friction", {"iteration"}, mu, "1", "");
+    s.add("iteration_friction_change", {"iteration"}, dmu, "1",
+          "largest relative difference between the friction used by the run and the contact model's at its loads");
 }
 
 // What one sweep point reports (tribodyn.double_helical.studies._operating_point).

@@ -81,15 +81,27 @@ pressure_shear_coefficient = {lub.pressure_shear_coefficient!r}
 [solid_2]
 {solid}
 {surface}[model]
-thermal = {str(t["thermal"]).lower()}
+thermal = {_toml_bool(t["thermal"])}
 non_newtonian = true
-mixed = {str(mixed).lower()}
+mixed = {_toml_bool(mixed)}
 [grid]
 levels = {t["ehl_levels"]}
 coarse_intervals_x = {t["ehl_coarse_intervals_x"]}
+inlet = {t["ehl_inlet"]!r}
+outlet = {t["ehl_outlet"]!r}
+side_margin = {t["ehl_side_margin"]!r}
+min_coarse_intervals_minor_axis = {t["ehl_min_coarse_intervals_minor_axis"]!r}
+min_fine_intervals_minor_axis = {t["ehl_min_fine_intervals_minor_axis"]!r}
+size_by_minor_axis = {_toml_bool(t["ehl_size_by_minor_axis"])}
 [solver]
 relaxation = "{t["ehl_relaxation"]}"
+adaptive_load_relaxation = {_toml_bool(t["ehl_adaptive_load_relaxation"])}
+max_cycles_per_level = {t["ehl_max_cycles_per_level"]}
 """
+
+
+def _toml_bool(value: bool) -> str:
+    return "true" if value else "false"
 
 
 def contact_model(data, kind: str | None = None, roughness_m: float | None = None, mixed: bool | None = None):

@@ -50,7 +50,8 @@ def thermal_deviation(data, conditions: dict, response) -> np.ndarray:
 
 
 def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fixed_mu: float | None = None,
-           progress=None, tolerance: float | None = None, max_iterations: int | None = None) -> CoupledPoint:
+           progress=None, tolerance: float | None = None, max_iterations: int | None = None,
+           threads: int = 0) -> CoupledPoint:
     """Run the coupled iteration at the model's operating point.
 
     contact: a ContactModel (contacts.contact_model). wear: a wear.WearState whose flank depths enter the
@@ -58,7 +59,8 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
     (warm start); default: the analytical model at the loads of a frictionless run (the contact model itself
     if it is an AnalyticalPointContact: iteration 2 may then converge). fixed_mu: a constant
     coefficient (the boundary-lubrication state): one dynamics run, no iteration. progress(n): called per
-    iteration. Raises SolverError if the relative change of the mean dynamic line load along the paths stays
+    iteration. threads: C++ threads of the contact solves (0: all cores). Raises SolverError if the relative
+    change of the mean dynamic line load along the paths stays
     above `tolerance` (data: tribology.load_tolerance) after `max_iterations`."""
     t = data.tribology
     tol = t["load_tolerance"] if tolerance is None else tolerance
@@ -100,8 +102,15 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
                     model_k = contacts.contact_model(data, "analytical", wear.roughness if wear else None)
                 else:
                     model_k = contact
-                results[n] = contacts.evaluate(model_k, conditions[n], x[n])
+                results[n] = contacts.evaluate(model_k, conditions[n], x[n], threads=threads)
+        # How far the friction used in this run is from what the contact model returns at its loads (a
+        # diagnostic: the iteration ends on the load change, which hardly depends on mu).
+        friction_change = (np.nan if fixed_mu is not None else
+                           max(float(np.max(np.abs(results[n].friction_coefficient.values - mu[n]))
+                                     / max(float(np.max(np.abs(results[n].friction_coefficient.values))), 1e-300))
+                               for n in names))
         history.append({"iteration": k, "residual": residual, "seconds": time.perf_counter() - started,
+                        "friction_change": friction_change,
                         "mean_mu": float(np.mean([mu[n].mean() for n in names])),
                         "mean_line_load_N_m": float(np.mean([q[n].mean() for n in names]))})
         if progress:
@@ -113,7 +122,10 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
         if fixed_mu is not None or (residual < tol and from_model):
             return point
         previous = q
-        omega = 1.0 if (analytical_start and k == 1) else t["relaxation"]
+        # No relaxation towards a start guess: the first friction from the analytical start, and the first
+        # from the contact model itself when the start came from another model, are taken whole.
+        first_from_model = analytical_start and k == (1 if start is not None else 2)
+        omega = 1.0 if (analytical_start and k == 1) or first_from_model else t["relaxation"]
         for n in names:
             new = np.asarray(results[n].friction_coefficient.values)
             mu[n] = mu[n] + omega * (new - mu[n])

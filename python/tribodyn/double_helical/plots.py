@@ -55,6 +55,8 @@ def plot_all(ds, outdir) -> list[str]:
         out.append(_campbell(ds, outdir))
     if "map_x" in ds.dims:
         out.append(_maps(ds, outdir))
+    if "sun_planet_analytical_central_film" in ds:
+        out.append(_numerical_vs_analytical(ds, outdir))
     if "iteration" in ds.dims:
         out.append(_convergence(ds, outdir))
     return out
@@ -156,6 +158,28 @@ def _maps(ds, outdir):
         ax.set_aspect("equal")
     fig.suptitle(f"Most loaded contact ({ds.attrs.get('map_mesh_type', '')}, {ds.attrs.get('map_load_N', 0):.0f} N)")
     return _save(fig, outdir, "dh_contact_maps.png")
+
+
+def _numerical_vs_analytical(ds, outdir):
+    """Film, friction and flash temperature along each path: the numerical EHL of the coupled point (solid)
+    against the analytical model at the same loads and conditions (dashed)."""
+    fig, axes = _fig(1, 3, (14, 4.2))
+    panels = (("central_film", 1e6, "central film [µm]"), ("friction_coefficient", 1.0, "friction coefficient [-]"),
+              ("flash_temperature", 1.0, "largest temperature rise [K]"))
+    for ax, (var, k, label) in zip(axes, panels):
+        for (t, name), colour in zip(TYPES, ("tab:blue", "tab:orange")):
+            x = ds[f"{t}_position"].values * 1e3
+            numerical = ds[f"{t}_numerical_{var}"] if f"{t}_numerical_{var}" in ds else ds[f"{t}_{var}"]
+            ax.plot(x, numerical * k, "o-", color=colour, label=f"{name}, numerical EHL")
+            ax.plot(x, ds[f"{t}_analytical_{var}"] * k, "s--", color=colour, mfc="none",
+                    label=f"{name}, analytical")
+        ax.set_xlabel("position on the path of contact [mm]")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=8)
+    fig.suptitle("Nominal point: numerical thermal Ree–Eyring mixed EHL against the analytical contact (same loads)")
+    return _save(fig, outdir, "dh_numerical_vs_analytical.png")
 
 
 def _convergence(ds, outdir):

@@ -38,7 +38,7 @@ def run_study(data, executor=None, progress=None, lubrication_speeds: int = 3, m
     pick = np.unique(np.linspace(0, len(speeds) - 1, lubrication_speeds).round().astype(int))
     parts.append(studies.lubrication_states(data, FAST, speeds[pick], executor, tick))
     parts.append(studies.modes_study(data, speeds).rename(speed="modes_speed"))
-    if maps and data.tribology["contact_model"] == "numerical":
+    if maps and data.tribology["contact_maps"]:
         parts.append(contact_maps(data, point))
     tick(1)
     ds = xr.merge(parts, compat="override", combine_attrs="drop_conflicts")
@@ -105,4 +105,9 @@ def contact_maps(data, point):
             keep[f"map_{v}"] = ehl[v].isel(point=0).rename(x="map_x", y="map_y")
     ds = xr.Dataset(keep)
     ds.attrs.update({"map_mesh_type": n, "map_position_m": float(point.x[n][i]), "map_load_N": float(c["load_N"][i])})
+    # The solve's own scalars (films, grid-convergence estimate, residuals) so the maps state how converged they are.
+    for v in ehl.data_vars:
+        if ehl[v].dims == ("point",) and ehl[v].dtype.kind in "fi":
+            ds.attrs[f"map_{v}"] = float(ehl[v].values[0])
+    ds.attrs["map_grid"] = f"{ehl.sizes['x']} x {ehl.sizes['y']}"
     return ds

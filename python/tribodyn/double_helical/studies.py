@@ -105,6 +105,10 @@ def coupled_point_dataset(data, point, prefix="point"):
                                      {"units": "1", "long_name": "relative change of the mean dynamic line load"})
     vars_["iteration_seconds"] = (("iteration",), [r["seconds"] for r in h], {"units": "s"})
     vars_["iteration_mean_friction"] = (("iteration",), [r["mean_mu"] for r in h], {"units": "1"})
+    vars_["iteration_friction_change"] = (
+        ("iteration",), [r["friction_change"] for r in h],
+        {"units": "1", "long_name": "largest relative difference between the friction used by the run and the "
+                                    "contact model's at its loads"})
     ds = xr.Dataset(vars_, coords=coords)
     for k, v in amplitudes(point.ds, point.model).items():
         ds.attrs[f"{prefix}_{k}"] = v

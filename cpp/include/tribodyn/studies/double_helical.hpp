@@ -33,6 +33,13 @@ struct DoubleHelicalTribology {
     double relaxation = 0.5;                  ///< under-relaxation of the friction coefficients
     int ehl_levels = 4, ehl_coarse_intervals_x = 16;  ///< numerical EHL grid (finest: coarse x 2^(levels-1))
     std::string ehl_relaxation = "xline";     ///< "xline" (long ellipses) or "point"
+    // Domain and resolution of the numerical EHL solves (the ehl_contact case's [grid] / [solver] keys of the
+    // same names; docs/ehl.md "Double-helical tooth contacts" gives the configuration that converges here).
+    double ehl_inlet = 4.5, ehl_outlet = 1.5, ehl_side_margin = 1.5;  ///< [Hertz half-widths along x]
+    double ehl_min_coarse_intervals_minor_axis = 0, ehl_min_fine_intervals_minor_axis = 0;
+    bool ehl_size_by_minor_axis = false, ehl_adaptive_load_relaxation = false;
+    int ehl_max_cycles_per_level = 12;
+    bool contact_maps = true;                 ///< numerical EHL maps at the nominal point's most loaded position
 };
 
 struct DoubleHelicalWear {

@@ -39,6 +39,7 @@ MeshAmplitudes mesh_amplitudes(const dynamics::DoubleHelicalPlanetaryModel& m, c
 struct CouplingIteration {
     int iteration = 0;
     double residual = 0, seconds = 0, mean_mu = 0, mean_line_load_N_m = 0;
+    double friction_change = 0;  ///< largest relative |mu(model at the run's loads) - mu(used)| (NaN: fixed mu)
 };
 
 /// A coupled operating point: per mesh type (index DoubleHelicalMesh) the positions, the mean loads over the
