@@ -46,7 +46,8 @@ def main():
         done.append(n)
         print(f"  coupled iteration {len(done)} done after {time.perf_counter() - started:.0f} s", flush=True)
 
-    point = couple(data, build(data), contacts.contact_model(data), progress=tick, threads=args.threads)
+    contact = contacts.contact_model(data)
+    point = couple(data, build(data), contact, progress=tick, threads=args.threads)
     ds = coupled_point_dataset(data, point, prefix="nominal")
     # The analytical model at the same final loads and conditions: the numerical / analytical comparison.
     analytical = contacts.contact_model(data, "analytical")
@@ -66,6 +67,9 @@ def main():
     ds.attrs.update(maps.attrs)
     ds.attrs["wall_time_s"] = time.perf_counter() - started
     ds.attrs["contact_threads"] = args.threads
+    # Warm starts of the contact solves (each from the same position's converged state of the last iteration).
+    for k, v in getattr(contact, "warm_start_statistics", {}).items():
+        ds.attrs[f"warm_start_{k}"] = v
     Path(args.output).parent.mkdir(parents=True, exist_ok=True)
     tribodyn.save(ds, args.output)
     print(args.output)
