@@ -2,9 +2,11 @@
 // The case's `study` key chooses the study: planetary_hev (a sweep of operating points), hypoid (one
 // transient), ehl_contact (steady EHL point contacts, optionally swept) or double_helical_planetary (the
 // data file's coupled nominal point and speed / torque sweeps with the analytical contact model). Exit codes: 0 done, 2 bad
-// input or usage (file:line: key ...), 3 solver failure (reason and where), 1 anything else.
+// input or usage (file:line: key ..., a line per problem of the case file), 3 solver failure (reason and where),
+// 1 anything else.
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -144,6 +146,7 @@ int run(const Options& o) {
     const io::KeySpec study{"study", io::KeyKind::String, "-", "which study this case runs", "", -1e300, 1e300,
                             false, false, {"planetary_hev", "hypoid", "ehl_contact", "double_helical_planetary"}};
     const std::string name = r.string(study);
+    r.throw_problems();   // the study chooses the schema: nothing else can be read without it
     const studies::ResultSet results = name == "planetary_hev" ? run_planetary(r, o)
                                        : name == "hypoid"      ? run_hypoid(r, o)
                                        : name == "ehl_contact" ? run_ehl_contact(r, o)
@@ -179,7 +182,10 @@ int main(int argc, char** argv) {
         }
         return run(o);
     } catch (const tribodyn::InputError& e) {
-        std::cerr << "tribodyn-run: input error: " << one_line(e.what()) << "\n";
+        // Every problem of a case file, a line each (file:line: key ...).
+        std::istringstream problems(e.what());
+        for (std::string line; std::getline(problems, line);)
+            if (!line.empty()) std::cerr << "tribodyn-run: input error: " << line << "\n";
         return 2;
     } catch (const tribodyn::SolverError& e) {
         std::cerr << "tribodyn-run: solver error: " << one_line(e.what()) << "\n";

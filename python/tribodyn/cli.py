@@ -61,15 +61,22 @@ def _add_figure_options(p):
                         "every mesh type")
 
 
+def _print_input_error(e) -> None:
+    """An InputError on stderr, a line per problem (a case file's problems are reported together)."""
+    for line in str(e).splitlines() or [""]:
+        if line.strip() or not str(e).strip():
+            print(f"tribodyn: input error: {line}", file=sys.stderr)
+
+
 def _validate(args) -> int:
     import tribodyn
 
     failed = 0
-    for path in args.cases:   # every file is checked; each failure is one line on stderr
+    for path in args.cases:   # every file is checked; each problem of a file is one line on stderr
         try:
             c = tribodyn.validate(path)
         except tribodyn.InputError as e:
-            print(f"tribodyn: input error: {e}", file=sys.stderr)
+            _print_input_error(e)
             failed += 1
             continue
         print(f"{path}: valid ({c.describe()})")
@@ -171,7 +178,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.fn(args)
     except InputError as e:
-        print(f"tribodyn: input error: {e}", file=sys.stderr)
+        _print_input_error(e)
         return 2
     except SolverError as e:
         print(f"tribodyn: solver error: {e}", file=sys.stderr)

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "case_text.hpp"
 #include "input_error_message.hpp"
 #include "tribodyn/studies/ehl_contact.hpp"
 #include "tribodyn/studies/hypoid.hpp"
@@ -18,25 +19,11 @@
 using namespace tribodyn;
 
 namespace {
-std::string read(const std::string& relative) {
-    std::ifstream f(std::string(TRIBODYN_SOURCE_DIR) + "/" + relative);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
-
 const std::string kPlanetary = "tests/data/planetary_short.toml";
 const std::string kSump = "temperature = 353.15";
 
 studies::PlanetaryHevCase planetary_at(const std::string& temperature) {
-    return studies::parse_planetary_hev_case(replaced(read(kPlanetary), kSump, "temperature = " + temperature),
+    return studies::parse_planetary_hev_case(replaced(read_source_file(kPlanetary), kSump, "temperature = " + temperature),
                                              kPlanetary);
 }
 
@@ -124,7 +111,7 @@ TEST(LubricantCases, DirectlyStatedOilsReadUnchanged) {
     EXPECT_EQ(s.contact.fluid.viscosity_Pa_s, 0.04);
     EXPECT_EQ(s.contact.fluid.thermal_expansion_per_K, 6.5e-4);
     // A directly stated oil: the temperature labels it and changes nothing.
-    const std::string direct = replaced(replaced(read(kPlanetary), "kinematic_viscosity_40C = 680e-6", "viscosity = 0.08"),
+    const std::string direct = replaced(replaced(read_source_file(kPlanetary), "kinematic_viscosity_40C = 680e-6", "viscosity = 0.08"),
                                         "kinematic_viscosity_100C = 47.94287227e-6", "pressure_viscosity = 2.1e-8");
     const std::string no_z = replaced(direct, "roelands_pressure_index = 0.5761259329", "");
     const auto d80 = studies::parse_planetary_hev_case(no_z, "direct");
@@ -136,7 +123,7 @@ TEST(LubricantCases, DirectlyStatedOilsReadUnchanged) {
 
 TEST(LubricantCases, HypoidReadsADataSheetOilAtItsTemperature) {
     // The same [lubricant] rows in the hypoid reader: the model's values at lubricant.temperature.
-    std::string text = read("cases/hypoid_complete.toml");
+    std::string text = read_source_file("cases/hypoid_complete.toml");
     text = replaced(text, "viscosity = 0.0171\npressure_viscosity = 2.383e-8\n", kVg680);
     text = replaced(text, "temperature = 373.15", "temperature = 363.15");
     const auto h = studies::parse_hypoid_case(text, std::string(TRIBODYN_SOURCE_DIR) + "/cases/hypoid_complete.toml");
@@ -152,7 +139,7 @@ TEST(LubricantCases, HypoidReadsADataSheetOilAtItsTemperature) {
 }
 
 TEST(LubricantCases, BadDataSheetNamesTheKey) {
-    const std::string text = read(kPlanetary);
+    const std::string text = read_source_file(kPlanetary);
     auto error = [&](const std::string& from, const std::string& to) {
         return input_error_message([&] { studies::parse_planetary_hev_case(replaced(text, from, to), kPlanetary); });
     };

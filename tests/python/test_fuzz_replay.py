@@ -4,7 +4,8 @@ Replayed in both front ends: the committed corpus (tests/data/fuzz/) and determi
 shipped case file (truncation, deleted / duplicated lines, replaced bytes, numbers swapped for extreme or
 ill-typed literals, brackets inserted). Python: tribodyn.case must accept the text or raise InputError (no
 other exception). tribodyn-run --validate (a separate process, so a crash is seen as a signal) must exit 0
-or 2, with the error on one line of stderr. The seed is fixed: a failure reproduces exactly."""
+or 2, with the error on one line of stderr, or, when a file has several problems (all are reported at
+once), a line per problem that names the file and a key. The seed is fixed: a failure reproduces exactly."""
 from __future__ import annotations
 
 import random
@@ -65,11 +66,22 @@ def _mutants():
 MUTANTS = list(_mutants())
 
 
+def _problem_lines_are_well_formed(lines: list[str], source: str, message: str) -> None:
+    """One line; or several, each a problem of its own naming the file and a key (no tracebacks, no
+    continuation lines)."""
+    assert lines and all(line.strip() for line in lines), f"{source}: empty line in {message:.300}"
+    if len(lines) > 1:
+        for line in lines:
+            assert source in line and "key '" in line, f"{source}: a line names no key: {line:.300}"
+
+
 def _python_accepts_or_input_error(text: str, source: str) -> None:
     try:
         case_from_text(text, source)
     except tribodyn.InputError as e:
-        assert str(e).strip() and "\n" not in str(e).strip(), f"{source}: multi-line message {e!s:.300}"
+        message = str(e).strip()
+        assert message, f"{source}: empty message"
+        _problem_lines_are_well_formed(message.splitlines(), source, message)
 
 
 def test_corpus_is_rejected_with_one_line_input_errors():
@@ -100,5 +112,6 @@ def test_corpus_and_mutants_never_crash_tribodyn_run(app, tmp_path):
         r = subprocess.run([app, "--validate", str(path)], capture_output=True, text=True, timeout=60)
         assert r.returncode in (0, 2), f"{path.name}: exit {r.returncode} (a crash is negative)\n{r.stderr[-500:]}"
         if r.returncode == 2:
-            lines = [line for line in r.stderr.splitlines() if line.strip()]
-            assert len(lines) == 1 and "error" in lines[0], f"{path.name}: {r.stderr[-500:]}"
+            lines = r.stderr.splitlines()
+            assert all("input error: " in line for line in lines), f"{path.name}: {r.stderr[-500:]}"
+            _problem_lines_are_well_formed(lines, str(path), r.stderr)

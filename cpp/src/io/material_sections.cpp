@@ -92,13 +92,12 @@ tribology::Lubricant read_lubricant(CaseReader& r, const std::vector<KeySpec>& s
     oil.density_temperature_K = r.has("lubricant.density_temperature") ? N(r, s, "lubricant.density_temperature") : T;
     oil.thermal_expansion_per_K = N(r, s, "lubricant.thermal_expansion");
     l.density_kg_m3 = tribology::thermal_expansion_density(oil, T);
-    if (!(l.density_kg_m3 > 0)) r.fail("lubricant.temperature", "gives a non-positive density with lubricant.thermal_expansion");
-    if (!sheet) {
-        if (!r.has("lubricant.viscosity") && find_spec(s, "lubricant.viscosity").default_value.empty())
-            r.fail("lubricant", "give lubricant.viscosity (dynamic, at lubricant.temperature) or the data sheet's "
-                                "lubricant.kinematic_viscosity_40C and _100C");
+    if (!(l.density_kg_m3 > 0))
+        r.report("lubricant.temperature", "gives a non-positive density with lubricant.thermal_expansion",
+                 {"lubricant.density", "lubricant.density_temperature"});
+    if (!sheet) {   // a missing lubricant.viscosity is reported by its getter (its meaning names the data sheet)
         if (r.has("lubricant.roelands_pressure_index"))
-            r.fail("lubricant.roelands_pressure_index", "is read only with the data-sheet kinematic viscosities");
+            r.report("lubricant.roelands_pressure_index", "is read only with the data-sheet kinematic viscosities");
         l.viscosity_Pa_s = N(r, s, "lubricant.viscosity");
         l.pressure_viscosity_per_Pa = N(r, s, "lubricant.pressure_viscosity");
         l.temperature_viscosity_per_K = N(r, s, "lubricant.temperature_viscosity");
@@ -106,32 +105,40 @@ tribology::Lubricant read_lubricant(CaseReader& r, const std::vector<KeySpec>& s
         return l;
     }
     for (const std::string& k : {nu40, nu100})
-        if (!r.has(k)) r.fail(k, "missing: the data sheet needs both lubricant.kinematic_viscosity_40C and _100C");
+        if (!r.has(k)) r.report(k, "missing: the data sheet needs both lubricant.kinematic_viscosity_40C and _100C");
     for (const char* k : {"lubricant.viscosity", "lubricant.pressure_viscosity"})
-        if (r.has(k)) r.fail(k, std::string("give either ") + k + " or the data-sheet kinematic viscosities, not both");
+        if (r.has(k)) r.report(k, std::string("give either ") + k + " or the data-sheet kinematic viscosities, not both");
     oil.kinematic_viscosity_40C_m2_s = N(r, s, nu40);
     oil.kinematic_viscosity_100C_m2_s = N(r, s, nu100);
-    if (!(oil.kinematic_viscosity_100C_m2_s < oil.kinematic_viscosity_40C_m2_s)) {
+    if (!(oil.kinematic_viscosity_100C_m2_s < oil.kinematic_viscosity_40C_m2_s) && r.valid({nu40, nu100})) {
         std::ostringstream m;
         m << "value " << oil.kinematic_viscosity_100C_m2_s << " is not less than " << nu40 << " = "
           << oil.kinematic_viscosity_40C_m2_s << "; expected a viscosity that falls with temperature";
-        r.fail(nu100, m.str());
+        r.report(nu100, m.str());
     }
     if (!r.has("lubricant.roelands_pressure_index"))
-        r.fail("lubricant.roelands_pressure_index", "missing; expected the Roelands pressure index Z (mineral oils 0.6-0.8) with the data sheet");
+        r.report("lubricant.roelands_pressure_index", "missing; expected the Roelands pressure index Z (mineral oils 0.6-0.8) with the data sheet");
     oil.roelands_pressure_index = N(r, s, "lubricant.roelands_pressure_index");
     std::optional<tribology::LubricantModel> model;
+    // The curve through the data sheet, only from values that were read (else the stand-ins' oil).
+    if (!r.valid({nu40, nu100, "lubricant.roelands_pressure_index", "lubricant.density", "lubricant.density_temperature",
+                  "lubricant.thermal_expansion", "lubricant.temperature"})) {
+        if (model_out) model_out->reset();
+        return l;
+    }
     try {
         model.emplace(oil);
     } catch (const InputError& e) {
-        r.fail(nu100, e.what());
+        r.report(nu100, e.what());
+        if (model_out) model_out->reset();
+        return l;
     }
     try {
         l = model->at(T, l);
         l.temperature_viscosity_per_K = r.has("lubricant.temperature_viscosity") ? N(r, s, "lubricant.temperature_viscosity")
                                                                                : model->temperature_viscosity_per_K(T);
     } catch (const InputError& e) {
-        r.fail("lubricant.temperature", e.what());
+        r.report("lubricant.temperature", e.what());
     }
     if (model_out) *model_out = std::move(model);
     return l;

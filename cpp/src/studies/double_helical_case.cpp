@@ -145,8 +145,9 @@ const KeySpec& spec(const std::string& key) { return io::find_spec(double_helica
 std::vector<double> sweep(io::CaseReader& r, const std::string& what) {
     const double lo = r.number(spec("sweep." + what + "_min")), hi = r.number(spec("sweep." + what + "_max"));
     const int n = static_cast<int>(r.integer(spec("sweep." + what + "_count")));
-    if (hi < lo) r.fail("sweep." + what + "_max", "must be >= sweep." + what + "_min");
-    if (n > 1 && hi == lo) r.fail("sweep." + what + "_count", "several points need " + what + "_max > " + what + "_min");
+    const std::string min = "sweep." + what + "_min", max = "sweep." + what + "_max";
+    if (hi < lo) r.report(max, "must be >= " + min);
+    if (n > 1 && hi == lo) r.report("sweep." + what + "_count", "several points need " + what + "_max > " + what + "_min", {min, max});
     std::vector<double> out;
     for (int i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * i / (n - 1));
     return out;
@@ -194,14 +195,18 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
     // Transverse geometry (the builder's): contact ratios, and the geometry errors with the file's line.
     const double cb = std::cos(d.helix_angle_rad), at = std::atan(std::tan(d.normal_pressure_angle_rad) / cb);
     const double bb = std::atan(std::tan(d.helix_angle_rad) * std::cos(at));
-    const PlanetaryMeshes transverse = planetary_meshes(r, "gear_set.sun_teeth", "transverse geometry of the set: ", z,
-                                                        d.normal_module_m / cb, at, d.addendum_coefficient * cb,
-                                                        d.dedendum_coefficient * cb);
-    const double eps_sp = transverse.sun_planet.contact_ratio(), eps_rp = transverse.ring_planet.contact_ratio();
+    const auto transverse = planetary_meshes(
+        r, "gear_set.sun_teeth", "transverse geometry of the set: ",
+        {"gear_set.planets", "gear_set.sun_teeth", "gear_set.planet_teeth", "gear_set.ring_teeth", "gear_set.normal_module",
+         "gear_set.normal_pressure_angle_deg", "gear_set.helix_angle_deg", "gear_set.addendum_coefficient",
+         "gear_set.dedendum_coefficient"},
+        z, d.normal_module_m / cb, at, d.addendum_coefficient * cb, d.dedendum_coefficient * cb);
+    const double eps_sp = transverse ? transverse->sun_planet.contact_ratio() : 0.0;  // used only with `transverse`
+    const double eps_rp = transverse ? transverse->ring_planet.contact_ratio() : 0.0;
     const bool iso = S("mesh.stiffness_source") == "iso6336";
     d.sun_planet_line_stiffness_N_per_m2 = N("mesh.sun_planet_line_stiffness");
     d.ring_planet_line_stiffness_N_per_m2 = N("mesh.ring_planet_line_stiffness");
-    if (iso) {
+    if (iso && transverse) {
         // ISO 6336-1 method B c_gamma_alpha per unit face width (helical: virtual teeth, c' cos(beta)), on the
         // helical normal per metre of contact line (mesh_stiffness.hpp).
         const double hfp = d.dedendum_coefficient, an = d.normal_pressure_angle_rad, b = d.helix_angle_rad;
@@ -232,7 +237,7 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
     const auto coupling = [&](const std::string& name) {
         const std::string outer = "couplings." + name + "_outer_diameter", inner = "couplings." + name + "_inner_diameter";
         dynamics::HalfCoupling h{N(outer), N(inner)};
-        if (h.inner_diameter_m >= h.outer_diameter_m) r.fail(inner, "must be smaller than " + outer);
+        if (h.inner_diameter_m >= h.outer_diameter_m) r.report(inner, "must be smaller than " + outer);
         return h;
     };
     d.sun_coupling = coupling("sun");
@@ -259,7 +264,7 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
 
     c.nominal.input_speed_rad_s = N("operating.input_speed");
     c.nominal.input_torque_N_m = N("operating.input_torque");
-    if (c.nominal.input_torque_N_m == 0) r.fail("operating.input_torque", "must be non-zero (it sets the loaded flank)");
+    if (c.nominal.input_torque_N_m == 0) r.report("operating.input_torque", "must be non-zero (it sets the loaded flank)");
     c.nominal.carrier_held = S("operating.carrier") == "held";
     c.sweep_speeds_rad_s = sweep(r, "speed");
     c.sweep_torques_N_m = sweep(r, "torque");
@@ -287,12 +292,12 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
                 {"stable", N("wear.stable.end_cycles"), N("wear.stable.archard_coefficient"), 0.0},
                 {"severe", w.total_cycles, N("wear.severe.archard_coefficient"), 0.0}};
     if (w.stages[0].final_roughness_m > c.roughness.sigma_m)
-        r.fail("wear.running_in.final_roughness", "must not exceed surface.composite_rms_roughness (running-in smooths)");
+        r.report("wear.running_in.final_roughness", "must not exceed surface.composite_rms_roughness (running-in smooths)");
     w.stages[1].final_roughness_m = w.stages[2].final_roughness_m = w.stages[0].final_roughness_m;
     if (w.stages[1].end_cycles <= w.stages[0].end_cycles)
-        r.fail("wear.stable.end_cycles", "must exceed wear.running_in.end_cycles");
-    if (w.total_cycles < w.stages[1].end_cycles) r.fail("wear.total_cycles", "must be >= wear.stable.end_cycles");
-    if (w.update_cycles > w.total_cycles) r.fail("wear.update_cycles", "must not exceed wear.total_cycles");
+        r.report("wear.stable.end_cycles", "must exceed wear.running_in.end_cycles");
+    if (w.total_cycles < w.stages[1].end_cycles) r.report("wear.total_cycles", "must be >= wear.stable.end_cycles");
+    if (w.update_cycles > w.total_cycles) r.report("wear.update_cycles", "must not exceed wear.total_cycles");
 
     auto& s = c.simulation;
     s.settle_cycles = I("simulation.settle_cycles");
@@ -303,13 +308,15 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
     s.integrator.atol_velocity_m_s = N("simulation.atol_velocity");
     s.integrator.stiff = B("simulation.stiff");
     s.integrator.max_steps_per_sample = r.integer(spec("simulation.max_steps"));
-    r.reject_unknown_keys();
-    // The builder's own checks (e.g. a zero-inertia body) with the source named.
-    try {
-        dynamics::build_double_helical_planetary(d, c.nominal);
-    } catch (const InputError& e) {
-        throw InputError(r.source_name() + ": " + e.what());
+    // The builder's own checks (e.g. a zero-inertia body) with the source named, from values that were all read.
+    if (r.clean()) {
+        try {
+            dynamics::build_double_helical_planetary(d, c.nominal);
+        } catch (const InputError& e) {
+            throw InputError(r.source_name() + ": " + e.what());
+        }
     }
+    r.reject_unknown_keys(double_helical_schema());
     return c;
 }
 

@@ -135,11 +135,11 @@ std::vector<double> sweep_values(io::CaseReader& r, const std::string& variable)
     for (auto [key, x] : {std::pair<const char*, double>{"sweep.min", lo}, {"sweep.max", hi}}) {
         const bool ok = (target.min_exclusive ? x > target.min : x >= target.min) && x <= target.max;
         if (!ok)
-            r.fail(key, "value " + format(x) + " is out of the range of contact." + variable + " (" +
+            r.report(key, "value " + format(x) + " is out of the range of contact." + variable + " (" +
                             (target.min_exclusive ? "(" : "[") + format(target.min) + ", " + format(target.max) + "])");
     }
-    if (n > 1 && hi == lo) r.fail("sweep.max", "several points need sweep.max != sweep.min");
-    if (log && (lo <= 0 || hi <= 0)) r.fail("sweep.spacing", "\"log\" needs positive sweep.min and sweep.max");
+    if (n > 1 && hi == lo) r.report("sweep.max", "several points need sweep.max != sweep.min");
+    if (log && (lo <= 0 || hi <= 0)) r.report("sweep.spacing", "\"log\" needs positive sweep.min and sweep.max");
     std::vector<double> out;
     for (long i = 0; i < n; ++i) {
         const double f = n == 1 ? 0.0 : double(i) / double(n - 1);
@@ -155,7 +155,7 @@ void read_grid_and_solver(io::CaseReader& r, EhlContactCase& c) {
     g.levels = I("grid.levels");
     g.coarse_intervals_x = I("grid.coarse_intervals_x");
     if (g.coarse_intervals_x & (g.coarse_intervals_x - 1))
-        r.fail("grid.coarse_intervals_x", std::to_string(g.coarse_intervals_x) + " is not a power of two");
+        r.report("grid.coarse_intervals_x", std::to_string(g.coarse_intervals_x) + " is not a power of two");
     g.inlet = N("grid.inlet");
     g.outlet = N("grid.outlet");
     g.side_margin = N("grid.side_margin");
@@ -213,9 +213,9 @@ void read_fluid_and_solids(io::CaseReader& r, EhlContactCase& c) {
     in.solid_2 = io::read_solid(r, schema, "solid_2");
     in.reduced_modulus_Pa = tribology::reduced_modulus(in.solid_1, in.solid_2);
     try {
-        ehl::validate(f);
+        if (r.valid({"lubricant"})) ehl::validate(f);
     } catch (const InputError& e) {
-        r.fail("lubricant", e.what());
+        r.report("lubricant", e.what());
     }
 }
 
@@ -224,20 +224,25 @@ void read_operating_points(io::CaseReader& r, EhlContactCase& c) {
     const std::string var = r.string(spec("sweep.variable"));
     c.sweep_variable = var;
     auto forbid = [&](const char* key, const std::string& why) {
-        if (r.has(key)) r.fail(key, why);
+        if (r.has(key)) r.report(key, why, {"sweep.variable"});
     };
     const bool surface_speeds = r.has("contact.speed_1") || r.has("contact.speed_2");
     double load = 0.0, um = 0.0, srr = 0.0, u1 = 0.0, u2 = 0.0;
     if (var == "load") forbid("contact.load", "is swept (sweep.variable = \"load\"): remove it or the sweep");
     else load = r.number(spec("contact.load"));
-    if (surface_speeds) {
-        for (const char* k : {"contact.mean_speed", "contact.slide_roll_ratio"})
-            forbid(k, "give either contact.speed_1 and speed_2 or mean_speed and slide_roll_ratio, not both");
+    std::vector<std::string> relative;   // mean_speed / slide_roll_ratio given beside the surface speeds
+    for (const char* k : {"contact.mean_speed", "contact.slide_roll_ratio"})
+        if (surface_speeds && r.has(k)) relative.push_back(k);
+    if (!relative.empty()) {   // one mistake, one line: which speeds were meant is unknown, so none is read
+        r.report(relative[0], "give either contact.speed_1 and speed_2 or mean_speed and slide_roll_ratio, not both");
+        for (const char* k : {"contact.mean_speed", "contact.slide_roll_ratio", "contact.speed_1", "contact.speed_2"})
+            r.set_aside(k);
+    } else if (surface_speeds) {
         if (var == "mean_speed" || var == "slide_roll_ratio")
-            r.fail("sweep.variable", "\"" + var + "\" needs contact.mean_speed / slide_roll_ratio, not surface speeds");
+            r.report("sweep.variable", "\"" + var + "\" needs contact.mean_speed / slide_roll_ratio, not surface speeds");
         u1 = r.number(spec("contact.speed_1"));
         u2 = r.number(spec("contact.speed_2"));
-        if (u1 + u2 <= 0) r.fail("contact.speed_2", "the mean speed (speed_1 + speed_2)/2 must be positive");
+        if (u1 + u2 <= 0) r.report("contact.speed_2", "the mean speed (speed_1 + speed_2)/2 must be positive", {"contact.speed_1"});
     } else {
         if (var == "mean_speed") forbid("contact.mean_speed", "is swept (sweep.variable = \"mean_speed\"): remove it or the sweep");
         else um = r.number(spec("contact.mean_speed"));
@@ -286,21 +291,22 @@ EhlContactCase read_ehl_contact_case(io::CaseReader& r) {
     in.mixed = r.boolean(spec("model.mixed"));
     in.points_across_film = int(r.integer(spec("model.points_across_film")));
     if (in.points_across_film % 2 == 0)
-        r.fail("model.points_across_film", std::to_string(in.points_across_film) + " is even; expected an odd number");
+        r.report("model.points_across_film", std::to_string(in.points_across_film) + " is even; expected an odd number");
     if (in.mixed) in.roughness = io::read_surface(r, ehl_contact_schema());
-    else if (r.has("surface")) r.fail("surface", "is read only with model.mixed = true");
+    else if (r.has("surface")) r.report("surface", "is read only with model.mixed = true", {"model.mixed"});
     read_grid_and_solver(r, c);
     read_operating_points(r, c);
-    r.reject_unknown_keys();
-    // Whatever the solver itself would reject (it names its own fields) is reported against the contact.
-    for (size_t i = 0; i < c.points.size(); ++i) {
+    // Whatever the solver itself would reject (it names its own fields) is reported against the contact,
+    // from values that were all read.
+    for (size_t i = 0; i < c.points.size() && r.clean(); ++i) {
         try {
             ehl::make_scales(ehl_contact_input(c, i));
         } catch (const InputError& e) {
-            r.fail(c.sweep_variable == "none" ? "contact" : "sweep",
-                   (c.points.size() > 1 ? "point " + std::to_string(i) + ": " : std::string()) + e.what());
+            r.report(c.sweep_variable == "none" ? "contact" : "sweep",
+                     (c.points.size() > 1 ? "point " + std::to_string(i) + ": " : std::string()) + e.what());
         }
     }
+    r.reject_unknown_keys(ehl_contact_schema());
     return c;
 }
 

@@ -134,9 +134,11 @@ HypoidCase read_hypoid_case(io::CaseReader& r) {
     std::filesystem::path data = r.string(spec("mesh.data"));
     if (data.is_relative()) data = std::filesystem::path(c.source_name).parent_path() / data;
     c.mesh_data_path = data.string();
-    std::ifstream mesh_file(c.mesh_data_path);
-    if (!mesh_file.good()) r.fail("mesh.data", "cannot open mesh data file '" + c.mesh_data_path + "'");
-    c.mesh_data_text.assign(std::istreambuf_iterator<char>(mesh_file), std::istreambuf_iterator<char>());
+    if (r.valid({"mesh.data"})) {
+        std::ifstream mesh_file(c.mesh_data_path);
+        if (!mesh_file.good()) r.report("mesh.data", "cannot open mesh data file '" + c.mesh_data_path + "'");
+        c.mesh_data_text.assign(std::istreambuf_iterator<char>(mesh_file), std::istreambuf_iterator<char>());
+    }
 
     c.pair_interpolation = hypoid::pair_interpolation_from_name(r.string(spec("mesh.interpolation")),
                                                                 "mesh.interpolation");
@@ -181,8 +183,8 @@ HypoidCase read_hypoid_case(io::CaseReader& r) {
         b->axial_preload_m = N(p + "axial_preload");
     }
     if (c.simulation.duration_s * c.simulation.sample_rate_Hz > 5e7)
-        r.fail("simulation.sample_rate", "duration x sample_rate exceeds 5e7 samples");
-    r.reject_unknown_keys();
+        r.report("simulation.sample_rate", "duration x sample_rate exceeds 5e7 samples", {"simulation.duration"});
+    r.reject_unknown_keys(hypoid_schema());
     return c;
 }
 

@@ -207,12 +207,15 @@ PlanetaryHevCase read_planetary_hev_case(io::CaseReader& r) {
     d.planet_bearing_stiffness_N_m = N("planetary.translational.planet_bearing_stiffness");
     d.bearing_damping_ratio = N("planetary.translational.bearing_damping_ratio");
     // Geometry consistency (contact ratio in (1, 2), no interference) with the file's line numbers.
-    const PlanetaryMeshes meshes = planetary_meshes(r, "planetary", "gear geometry is inconsistent: ", z, d.module_m,
-                                                    d.pressure_angle_rad, d.addendum_coefficient, d.dedendum_coefficient);
-    const geometry::SpurMesh &sp = meshes.sun_planet, &rp = meshes.ring_planet;
+    const std::vector<std::string> geometry_keys{"planetary.planets", "planetary.sun_teeth", "planetary.planet_teeth",
+                                                 "planetary.ring_teeth", "planetary.module", "planetary.pressure_angle_deg",
+                                                 "planetary.addendum_coefficient", "planetary.dedendum_coefficient"};
+    const auto meshes = planetary_meshes(r, "planetary", "gear geometry is inconsistent: ", geometry_keys, z, d.module_m,
+                                         d.pressure_angle_rad, d.addendum_coefficient, d.dedendum_coefficient);
     try {
-        if (iso_stiffness) {
+        if (iso_stiffness && meshes && r.valid({"planetary.face_width"})) {
             // ISO 6336-1 single-pair stiffness c' per unit face width, times the face width.
+            const geometry::SpurMesh &sp = meshes->sun_planet, &rp = meshes->ring_planet;
             const double hfp = d.dedendum_coefficient;
             d.sun_planet_pair_stiffness_N_m = d.face_width_m *
                 geometry::iso6336_stiffness(d.sun_teeth, d.planet_teeth, 0, 0, d.pressure_angle_rad, 0, hfp,
@@ -222,7 +225,7 @@ PlanetaryHevCase read_planetary_hev_case(io::CaseReader& r) {
                                             rp.contact_ratio()).single_pair_N_per_m2;
         }
     } catch (const InputError& e) {
-        r.fail("planetary", std::string("gear geometry is inconsistent: ") + e.what());
+        r.report("planetary", std::string("gear geometry is inconsistent: ") + e.what());
     }
 
     c.solid = io::read_solid(r, planetary_hev_schema(), "materials");
@@ -255,8 +258,8 @@ PlanetaryHevCase read_planetary_hev_case(io::CaseReader& r) {
     c.power_split_carrier_speed_rad_s = N("drive.power_split_carrier_speed");
     const double vmin = N("sweep.speed_min"), vmax = N("sweep.speed_max");
     const int count = I("sweep.speed_count");
-    if (vmax < vmin) r.fail("sweep.speed_max", "must be >= sweep.speed_min");
-    if (count > 1 && vmax == vmin) r.fail("sweep.speed_count", "several speeds need speed_max > speed_min");
+    if (vmax < vmin) r.report("sweep.speed_max", "must be >= sweep.speed_min");
+    if (count > 1 && vmax == vmin) r.report("sweep.speed_count", "several speeds need speed_max > speed_min", {"sweep.speed_min", "sweep.speed_max"});
     for (int i = 0; i < count; ++i)
         c.speeds_m_s.push_back(count == 1 ? vmin : vmin + (vmax - vmin) * i / (count - 1));
     c.continuation = S("sweep.continuation");
@@ -270,9 +273,10 @@ PlanetaryHevCase read_planetary_hev_case(io::CaseReader& r) {
     const double samples = double(s.record_cycles) * s.samples_per_cycle * double(c.speeds_m_s.size()) *
                            double(c.modes.size());
     if (samples > 3e7)
-        r.fail("simulation.record_cycles", "record_cycles x samples_per_cycle x speeds x modes = " +
+        r.report("simulation.record_cycles", "record_cycles x samples_per_cycle x speeds x modes = " +
                                                std::to_string((long long)samples) +
-                                               " samples exceeds the 3e7 the results can hold in memory");
+                                               " samples exceeds the 3e7 the results can hold in memory",
+                 {"simulation.samples_per_cycle", "sweep.speed_count", "drive.modes"});
     s.integrator.rtol = N("simulation.rtol");
     s.integrator.atol_displacement_m = N("simulation.atol_displacement");
     s.integrator.atol_velocity_m_s = N("simulation.atol_velocity");
@@ -284,8 +288,8 @@ PlanetaryHevCase read_planetary_hev_case(io::CaseReader& r) {
     s.friction_record_cycles = I("simulation.friction_record_cycles");
     s.periodic_probe_cycles = I("simulation.periodic_probe_cycles");
     s.periodic_tolerance = N("simulation.periodic_tolerance");
-    if (s.periodic_probe_cycles == 1) r.fail("simulation.periodic_probe_cycles", "must be 0 or at least 2 (two cycles are compared)");
-    r.reject_unknown_keys();
+    if (s.periodic_probe_cycles == 1) r.report("simulation.periodic_probe_cycles", "must be 0 or at least 2 (two cycles are compared)");
+    r.reject_unknown_keys(planetary_hev_schema());
     return c;
 }
 

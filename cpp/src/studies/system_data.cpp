@@ -100,11 +100,11 @@ std::pair<double, double> pair_or_mean(io::CaseReader& r, const std::vector<KeyS
                                        const std::string& mean_key) {
     const bool has_pair = r.has(pair_key), has_mean = r.has(mean_key);
     if (has_pair == has_mean)
-        r.fail(has_pair ? mean_key : pair_key, has_pair ? "give the pair stiffness or the mean, not both"
+        r.report(has_pair ? mean_key : pair_key, has_pair ? "give the pair stiffness or the mean, not both"
                                                         : "missing; expected " + pair_key + " (one tooth pair) or " + mean_key +
                                                               " (cycle mean) > 0 N/m");
     const double pair = r.number(io::find_spec(schema, pair_key)), mean = r.number(io::find_spec(schema, mean_key));
-    if (pair + mean <= 0) r.fail(has_pair ? pair_key : mean_key, "expected > 0 N/m");
+    if (pair + mean <= 0) r.report(has_pair ? pair_key : mean_key, "expected > 0 N/m", {pair_key, mean_key});
     return {pair, mean};
 }
 
@@ -245,7 +245,9 @@ std::string system_kind(io::CaseReader& r) {
     static const KeySpec kind = k::choice(
         "system", "which gear system the file describes (a double-helical planetary's data has study = \"double_helical_planetary\")",
         "", {"gear_pair", "planetary"});
-    return r.string(kind);
+    const std::string name = r.string(kind);
+    r.throw_problems();   // the kind chooses the schema: nothing else can be read without it
+    return name;
 }
 
 GearPairData read_gear_pair_data(io::CaseReader& r) {
@@ -267,9 +269,11 @@ GearPairData read_gear_pair_data(io::CaseReader& r) {
     const auto a = r.number_list(io::find_spec(schema, "static_error.amplitudes"));
     const auto f = r.number_list(io::find_spec(schema, "static_error.frequencies"));
     const auto p = r.number_list(io::find_spec(schema, "static_error.phases_deg"));
-    if (f.size() != a.size()) r.fail("static_error.frequencies", "expected one per amplitude (" + std::to_string(a.size()) + ")");
-    if (p.size() != a.size()) r.fail("static_error.phases_deg", "expected one per amplitude (" + std::to_string(a.size()) + ")");
-    for (std::size_t i = 0; i < a.size(); ++i) d.static_error_m.push_back({a[i], f[i], p[i] * kDeg});
+    const std::string per_amplitude = "expected one per amplitude (" + std::to_string(a.size()) + ")";
+    if (f.size() != a.size()) r.report("static_error.frequencies", per_amplitude, {"static_error.amplitudes"});
+    if (p.size() != a.size()) r.report("static_error.phases_deg", per_amplitude, {"static_error.amplitudes"});
+    if (f.size() == a.size() && p.size() == a.size())
+        for (std::size_t i = 0; i < a.size(); ++i) d.static_error_m.push_back({a[i], f[i], p[i] * kDeg});
     d.coordinates = dynamics::parse_pair_coordinates(r.string(io::find_spec(schema, "model.coordinates")));
     d.pinion_inertia_kg_m2 = N("pinion.inertia");
     d.gear_inertia_kg_m2 = N("gear.inertia");
@@ -282,12 +286,13 @@ GearPairData read_gear_pair_data(io::CaseReader& r) {
     d.bearing_damping_ratio = N("bearings.damping_ratio");
     out.pinion_speed_rad_s = N("operating.pinion_speed");
     out.pinion_torque_N_m = N("operating.pinion_torque");
-    r.reject_unknown_keys();
-    check_with_builder(r, [&] {
-        if (mean_k > 0)
-            d.pair_stiffness_N_m = mean_k / dynamics::build_gear_pair(d, out.pinion_speed_rad_s, 0.0).geometry.contact_ratio();
-        dynamics::build_gear_pair(d, out.pinion_speed_rad_s, out.pinion_torque_N_m);
-    });
+    if (r.clean())   // the builder's checks need every value as written
+        check_with_builder(r, [&] {
+            if (mean_k > 0)
+                d.pair_stiffness_N_m = mean_k / dynamics::build_gear_pair(d, out.pinion_speed_rad_s, 0.0).geometry.contact_ratio();
+            dynamics::build_gear_pair(d, out.pinion_speed_rad_s, out.pinion_torque_N_m);
+        });
+    r.reject_unknown_keys(schema);
     return out;
 }
 
@@ -318,7 +323,7 @@ PlanetaryData read_planetary_data(io::CaseReader& r) {
     // Inertia [kg m^2] or the pitch-radius equivalent mass: one of them must be stated (no silent default).
     auto inertia = [&](const std::string& body, double& inertia_out, double& equivalent_out) {
         if (!r.has(body + ".inertia") && !r.has(body + ".equivalent_mass"))
-            r.fail(body + ".inertia", "missing; expected the moment of inertia about the axis [kg m^2] (or " + body +
+            r.report(body + ".inertia", "missing; expected the moment of inertia about the axis [kg m^2] (or " + body +
                                           ".equivalent_mass, I / r_pitch^2 [kg])");
         inertia_out = N(body + ".inertia");
         equivalent_out = N(body + ".equivalent_mass");
@@ -342,36 +347,39 @@ PlanetaryData read_planetary_data(io::CaseReader& r) {
         d.torsional_support_stiffness_N_m_rad[i] = N(m + ".torsional_support_stiffness");
         d.torsional_support_damping_N_m_s_rad[i] = N(m + ".torsional_support_damping");
         if (solved == m && r.has(m + ".speed"))
-            r.fail(m + ".speed", "follows from the Willis equation (operating.solve_speed_of = \"" + m + "\"): remove it");
+            r.report(m + ".speed", "follows from the Willis equation (operating.solve_speed_of = \"" + m + "\"): remove it");
         op.speed_rad_s[i] = N(m + ".speed");
         op.fixed[i] = B(m + ".held");
     }
     op.load_member = dynamics::parse_member(S("operating.load_member"));
     op.load_torque_N_m = N("operating.load_torque");
-    r.reject_unknown_keys();
     // The builder's checks that a key can be blamed for, with its line; the rest name the file below.
     if (d.ring_teeth != d.sun_teeth + 2 * d.planet_teeth)
-        r.fail("gear_set.ring_teeth", std::to_string(d.ring_teeth) + " must equal sun_teeth + 2 x planet_teeth = " +
-                                          std::to_string(d.sun_teeth + 2 * d.planet_teeth));
+        r.report("gear_set.ring_teeth", std::to_string(d.ring_teeth) + " must equal sun_teeth + 2 x planet_teeth = " +
+                                          std::to_string(d.sun_teeth + 2 * d.planet_teeth),
+                 {"gear_set.sun_teeth", "gear_set.planet_teeth"});
     for (int i = 0; i < 3; ++i)
         if (op.fixed[i] && op.speed_rad_s[i] != 0.0)
-            r.fail(std::string(kMembers[i]) + ".speed", "a held member does not turn: expected 0 rad/s");
-    if (solved == "none") {
+            r.report(std::string(kMembers[i]) + ".speed", "a held member does not turn: expected 0 rad/s",
+                     {std::string(kMembers[i]) + ".held"});
+    if (solved == "none" && r.clean()) {
         const auto w = dynamics::planetary_speeds(d, dynamics::Member::Carrier, op.speed_rad_s);
         const double scale = 1 + std::abs(w[0]) + std::abs(w[1]) + std::abs(w[2]);
         if (std::abs(w[2] - op.speed_rad_s[2]) > 1e-9 * scale)
-            r.fail("carrier.speed", "the speeds violate the Willis equation: with the sun and ring speeds given the carrier "
+            r.report("carrier.speed", "the speeds violate the Willis equation: with the sun and ring speeds given the carrier "
                                     "turns at " + num(w[2]) + " rad/s (or name the member to solve in operating.solve_speed_of)");
     }
-    check_with_builder(r, [&] {
-        if (solved != "none") op.speed_rad_s = dynamics::planetary_speeds(d, dynamics::parse_member(solved), op.speed_rad_s);
-        if (sp_mean > 0 || rp_mean > 0) {
-            const dynamics::PlanetaryModel probe = dynamics::build_planetary(d, op);
-            if (sp_mean > 0) d.sun_planet_pair_stiffness_N_m = sp_mean / probe.sun_planet_geometry.contact_ratio();
-            if (rp_mean > 0) d.ring_planet_pair_stiffness_N_m = rp_mean / probe.ring_planet_geometry.contact_ratio();
-        }
-        dynamics::build_planetary(d, op);
-    });
+    if (r.clean())   // the builder's checks need every value as written
+        check_with_builder(r, [&] {
+            if (solved != "none") op.speed_rad_s = dynamics::planetary_speeds(d, dynamics::parse_member(solved), op.speed_rad_s);
+            if (sp_mean > 0 || rp_mean > 0) {
+                const dynamics::PlanetaryModel probe = dynamics::build_planetary(d, op);
+                if (sp_mean > 0) d.sun_planet_pair_stiffness_N_m = sp_mean / probe.sun_planet_geometry.contact_ratio();
+                if (rp_mean > 0) d.ring_planet_pair_stiffness_N_m = rp_mean / probe.ring_planet_geometry.contact_ratio();
+            }
+            dynamics::build_planetary(d, op);
+        });
+    r.reject_unknown_keys(schema);
     return out;
 }
 
