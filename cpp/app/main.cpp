@@ -1,7 +1,8 @@
 // tribodyn-run: runs a case file without Python and writes the same NetCDF results as `tribodyn run`.
 // The case's `study` key chooses the study: planetary_hev (a sweep of operating points), hypoid (one
 // transient), ehl_contact (steady EHL point contacts, optionally swept) or double_helical_planetary (the
-// data file's coupled nominal point and speed / torque sweeps with the analytical contact model). Exit codes: 0 done, 2 bad
+// data file's coupled nominal point and speed / torque sweeps with the analytical contact model). A run ends with the
+// study's summary table and warnings on stdout (as `tribodyn run`; none with --quiet). Exit codes: 0 done, 2 bad
 // input or usage (file:line: key ..., a line per problem of the case file), 3 solver failure (reason and where),
 // 1 anything else.
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "netcdf_file.hpp"
 #include "progress.hpp"
 #include "result_file.hpp"
+#include "summary.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/case_reader.hpp"
 #include "tribodyn/studies/double_helical_results.hpp"
@@ -36,7 +38,7 @@ struct Options {
 };
 
 const char* kUsage =
-    "usage: tribodyn-run CASE.toml -o RESULTS.nc [--threads N] [--quiet]\n"
+    "usage: tribodyn-run CASE.toml -o RESULTS.nc [--threads N] [--quiet]   (--quiet: no progress, no summary)\n"
     "       tribodyn-run --validate CASE.toml\n"
     "       tribodyn-run --version      (with the compiler's and every library's version)\n";
 
@@ -153,7 +155,10 @@ int run(const Options& o) {
                                                                : run_double_helical(r, o);
     if (o.validate_only) return 0;
     app::write_result_file(o.out_path, results);
-    if (!o.quiet) std::cerr << "wrote " << o.out_path << "\n";
+    if (!o.quiet) {   // on stdout, as `tribodyn run` prints them (progress and errors go to stderr)
+        if (const std::string summary = app::summary_report(results); !summary.empty()) std::cout << summary << "\n";
+        std::cout << "wrote " << o.out_path << "\n";
+    }
     return 0;
 }
 

@@ -1,5 +1,6 @@
 """The short report a run ends with: the study's key results as a table and the warnings a user must know
-(`tribodyn run` prints it; ``print(tribodyn.summary.report(ds))`` does the same for any results)."""
+(`tribodyn run` prints it, and tribodyn-run the same text from its results, cpp/app/summary.cpp;
+``print(tribodyn.summary.report(ds))`` does the same for any results)."""
 from __future__ import annotations
 
 import warnings
@@ -12,6 +13,10 @@ from . import analysis as an
 
 # Evans-Johnson clamped share above which the friction of a mode is flagged (below, a few edge samples).
 CLAMPED_WARNING_FRACTION = 0.05
+# EHL: change of the central film from the next coarser grid above which a point is flagged (the solver's
+# grid-convergence estimate; below 1 % the grid is not the largest uncertainty of a film).
+GRID_CHANGE_WARNING_FRACTION = 0.01
+# tribodyn-run prints the same text from the same results (cpp/app/summary.cpp keeps these in step).
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
@@ -96,11 +101,49 @@ def ehl_contact_summary(ds: xr.Dataset) -> Tuple[str, List[str]]:
                          f"{abs(integral - load) / load * 100:.2f} %")
         if float(p.get("asperity_load_share", 0.0)) > 0.5:
             notes.append(f"point {i}: asperities carry {float(p['asperity_load_share']) * 100:.0f} % of the load")
+        change = abs(float(p.get("grid_change_central", 0.0)))
+        if change > GRID_CHANGE_WARNING_FRACTION:
+            notes.append(f"point {i}: the central film changed {change * 100:.1f} % from the next coarser grid "
+                         "(grid-convergence estimate)")
     header = ["point", "load N", "u_m m/s", "SRR", "h_c nm", "h_min nm", "h_c HD nm", "p_max GPa", "μ"]
     return _table(header, rows), notes
 
 
-_SUMMARIES = {"planetary_hev": planetary_summary, "hypoid": hypoid_summary, "ehl_contact": ehl_contact_summary}
+_DH_TYPES = ("sun_planet", "ring_planet")
+
+
+def double_helical_summary(ds: xr.Dataset) -> Tuple[str, List[str]]:
+    """The coupled nominal point and every point of the speed and torque sweeps: the DTE and acceleration
+    amplitudes of each mesh type (largest mesh of the type), the mean friction coefficient and the coupled
+    iterations."""
+    rows = []
+
+    def row(label, speed, torque, amplitude, mu, iterations):
+        rows.append([label, _num(speed, 1, ".5g"), _num(torque, 1, ".5g"),
+                     *(_num(amplitude(t, "displacement_amplitude"), 1e6, ".3f") for t in _DH_TYPES),
+                     *(_num(amplitude(t, "acceleration_amplitude"), 1, ".1f") for t in _DH_TYPES),
+                     _num(mu, 1, ".4f"), str(int(iterations))])
+
+    speed0 = ds.attrs.get("nominal_input_speed_rad_s", np.nan)
+    torque0 = ds.attrs.get("nominal_input_torque_N_m", np.nan)
+    if "iteration" in ds.dims:
+        row("nominal", speed0, torque0, lambda t, k: ds.attrs.get(f"nominal_{t}_{k}", np.nan),
+            ds["iteration_mean_friction"].values[-1], ds.sizes["iteration"])
+    for dim, prefix in (("speed", "speed_sweep_"), ("torque", "torque_sweep_")):
+        if dim not in ds.dims or f"{prefix}iterations" not in ds:
+            continue
+        for i in range(ds.sizes[dim]):
+            x = float(ds[dim].values[i])
+            row(f"{dim} sweep {i}", x if dim == "speed" else speed0, x if dim == "torque" else torque0,
+                lambda t, k: ds[f"{prefix}{t}_{k}"].values[i], ds[f"{prefix}mean_friction_coefficient"].values[i],
+                ds[f"{prefix}iterations"].values[i])
+    header = ["point", "speed rad/s", "torque N m", "sun-planet DTE amp. µm", "ring-planet DTE amp. µm",
+              "sun-planet acc. m/s²", "ring-planet acc. m/s²", "mean μ", "iterations"]
+    return _table(header, rows), []
+
+
+_SUMMARIES = {"planetary_hev": planetary_summary, "hypoid": hypoid_summary, "ehl_contact": ehl_contact_summary,
+              "double_helical_planetary": double_helical_summary}
 
 
 def report(ds: xr.Dataset) -> str:
