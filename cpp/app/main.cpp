@@ -37,6 +37,9 @@ struct Options {
     bool quiet = false, validate_only = false, version = false;
 };
 
+// The front end in the results' `source` attribute ("tribodyn <version> (tribodyn-run, C++)").
+const char* kProducer = "tribodyn-run, C++";
+
 const char* kUsage =
     "usage: tribodyn-run CASE.toml -o RESULTS.nc [--threads N] [--quiet]   (--quiet: no progress, no summary)\n"
     "       tribodyn-run --validate CASE.toml\n"
@@ -92,7 +95,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
                 }
             },
             [&](size_t, size_t done) { bar.set(double(done * nv)); });  // a finished chain = its nv points
-        return studies::planetary_hev_results(c, points, "tribodyn-run (C++)");
+        return studies::planetary_hev_results(c, points, kProducer);
     }
     studies::for_each_point(
         n, o.threads,
@@ -105,7 +108,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
             }
         },
         [&](size_t, size_t done) { bar.set(double(done)); });
-    return studies::planetary_hev_results(c, points, "tribodyn-run (C++)");
+    return studies::planetary_hev_results(c, points, kProducer);
 }
 
 studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
@@ -116,7 +119,7 @@ studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
     }
     app::Progress bar("hypoid transient", "s simulated", c.simulation.duration_s, o.quiet);
     const auto res = studies::run_hypoid_case(c, [&](double f) { bar.set(f * c.simulation.duration_s); });
-    return studies::hypoid_result_set(c, res, "tribodyn-run (C++)");
+    return studies::hypoid_result_set(c, res, kProducer);
 }
 
 studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
@@ -128,7 +131,7 @@ studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
     app::Progress bar("EHL points", "pt", double(c.points.size()), o.quiet);
     const auto res =
         studies::run_ehl_contact_case(c, o.threads, [&](size_t done, size_t) { bar.set(double(done)); });
-    return studies::ehl_contact_results(c, res, "tribodyn-run (C++)");
+    return studies::ehl_contact_results(c, res, kProducer);
 }
 
 studies::ResultSet run_double_helical(io::CaseReader& r, const Options& o) {
@@ -139,7 +142,7 @@ studies::ResultSet run_double_helical(io::CaseReader& r, const Options& o) {
         return {};
     }
     app::Progress bar("double-helical points", "pt", double(n), o.quiet);
-    return studies::run_double_helical_study(c, o.threads, "tribodyn-run (C++)",
+    return studies::run_double_helical_study(c, o.threads, kProducer,
                                              [&](size_t done, size_t) { bar.set(double(done)); });
 }
 

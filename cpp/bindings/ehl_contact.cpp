@@ -50,7 +50,7 @@ void expose_ehl_contact(py::module_& m) {
                 py::gil_scoped_release release;  // the points run on C++ threads
                 res = studies::run_ehl_contact_case(c, threads, report);
             }
-            return result_set_dict(studies::ehl_contact_results(c, res, "tribodyn (Python)"));
+            return result_set_dict(studies::ehl_contact_results(c, res, "Python front end"));
         },
         "case"_a, "threads"_a = 0, "progress"_a = py::none(),
         "Solve every point of the case on `threads` C++ threads (0: all cores; the GIL is released); progress: "

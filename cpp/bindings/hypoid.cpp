@@ -135,7 +135,7 @@ void expose_hypoid(py::module_& m) {
                 py::gil_scoped_release release;
                 r = studies::run_hypoid_case(c, report);
             }
-            return result_set_dict(studies::hypoid_result_set(c, r, "tribodyn (Python)"));
+            return result_set_dict(studies::hypoid_result_set(c, r, "Python front end"));
         },
         "case"_a, "progress"_a = py::none(),
         "Run the transient and return its results layout (the one tribodyn-run writes; "

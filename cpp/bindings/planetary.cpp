@@ -95,7 +95,7 @@ void expose_planetary(py::module_& m) {
     m.def(
         "planetary_hev_results",
         [](const PlanetaryHevCase& c, const std::vector<studies::ResultSet>& points) {
-            return result_set_dict(studies::planetary_hev_results(c, points, "tribodyn (Python)"));
+            return result_set_dict(studies::planetary_hev_results(c, points, "Python front end"));
         },
         "case"_a, "points"_a,
         "The sweep's results layout (the one tribodyn-run writes; tribodyn.results.dataset_from_result_set "

@@ -56,7 +56,23 @@ def dataset_from_result_set(rs: dict) -> xr.Dataset:
     return xr.Dataset(data, coords=coords, attrs=dict(rs["attrs"]))
 
 
+# Global attributes renamed to one scheme across studies (docs/results.md, issue 12): files written before
+# read as if written now.
+RENAMED_ATTRIBUTES = {"data_source": "case_source", "data_text": "case",            # double-helical
+                      "mesh_data_file": "case_data_source", "mesh_data_text": "case_data",  # hypoid
+                      "mesh_data": "comment", "producer": "source"}
+
+
+def _current_names(ds: xr.Dataset) -> xr.Dataset:
+    for old, new in RENAMED_ATTRIBUTES.items():
+        if old in ds.attrs and new not in ds.attrs:
+            value = ds.attrs.pop(old)
+            ds.attrs[new] = f"mesh data: {value}" if old == "mesh_data" else value
+    return ds
+
+
 def load(path: str | os.PathLike) -> xr.Dataset:
-    """Open a results file (fully loaded into memory, the file is closed)."""
+    """Open a results file (fully loaded into memory, the file is closed); attributes of the names used before
+    the common scheme (RENAMED_ATTRIBUTES) are given their current names."""
     with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+        return _current_names(ds.load())

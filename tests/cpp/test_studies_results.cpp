@@ -14,6 +14,7 @@
 #include "tribodyn/studies/parallel_points.hpp"
 #include "tribodyn/studies/planetary_results.hpp"
 #include "tribodyn/studies/result_arrays.hpp"
+#include "tribodyn/version.hpp"
 
 using namespace tribodyn::studies;
 
@@ -114,9 +115,9 @@ TEST(PlanetaryResults, SweepStacksThePointLayoutsModeMajor) {
     EXPECT_EQ(array(s, "power_loss_total").values, (std::vector<double>{0.0, 7.0, 14.0, 21.0}));
     EXPECT_EQ(array(s, "integrator_steps").values, (std::vector<double>{1000, 1001, 1002, 1003}));
     EXPECT_DOUBLE_EQ(array(s, "viscous_clamped_fraction").values[0], 2.0 / 3.0);
-    bool producer = false;
-    for (const auto& a : s.attributes()) producer |= a.name == "producer" && a.text == "test";
-    EXPECT_TRUE(producer);
+    bool source = false;   // CF `source`: the version and the front end (docs/results.md)
+    for (const auto& a : s.attributes()) source |= a.name == "source" && a.text == "tribodyn " + tribodyn::version() + " (test)";
+    EXPECT_TRUE(source);
 }
 
 TEST(PlanetaryResults, PointsOfAnotherCountOrOrderAreRejected) {

@@ -17,7 +17,7 @@ PLANETARY_SHORT = ROOT / "tests" / "data" / "planetary_short.toml"
 
 # Differ by design between two runs: wall times and who wrote the file.
 _TIMINGS = {"solve_seconds"}
-_RUN_ATTRS = {"producer", "wall_time_s"}
+_RUN_ATTRS = {"source", "wall_time_s"}
 
 
 def run_app(app, case, out, *extra):

@@ -21,7 +21,7 @@ def test_run_writes_results_and_the_ehl_figures(tmp_path):
     r = cli("run", BALL, "-o", out, "-q", "--plots", tmp_path / "figs")
     assert r.returncode == 0, r.stderr
     ds = tribodyn.load(out)
-    assert ds.attrs["study"] == "ehl_contact" and ds.attrs["producer"] == "tribodyn (Python)"
+    assert ds.attrs["study"] == "ehl_contact" and ds.attrs["source"].endswith(" (Python front end)")
     assert sorted(p.name for p in (tmp_path / "figs").iterdir()) == ["ehl_maps.png", "ehl_profiles.png"]
 
 

@@ -96,7 +96,7 @@ def test_amplitudes_do_not_depend_on_the_output_resolution(data):
 
 # Differ by design between two runs: wall times and who wrote the file.
 _TIMINGS = {"iteration_seconds"}
-_RUN_ATTRS = {"producer"}
+_RUN_ATTRS = {"source"}
 # The two front ends run the same C++ blocks in two coordinators (C++ loop, Python loop): the means over the
 # half-meshes may be summed in another order, a round-off difference (measured: 2.2e-16 at most).
 RTOL = 1e-12

@@ -35,9 +35,9 @@ def test_dataset_dims_units_and_physics(ds):
 
 def test_results_keep_the_mesh_data_they_used(ds):
     # The tooth-contact data file is part of the result: its text as read, and the file it came from.
-    data = Path(ds.attrs["mesh_data_file"])
-    assert data.is_file() and ds.attrs["mesh_data_text"] == data.read_text()
-    assert "[" in ds.attrs["mesh_data_text"]  # the TOML tables, not an empty string
+    data = Path(ds.attrs["case_data_source"])
+    assert data.is_file() and ds.attrs["case_data"] == data.read_text()
+    assert "[" in ds.attrs["case_data"]  # the TOML tables, not an empty string
 
 
 def test_bad_case_raises_input_error_with_location():

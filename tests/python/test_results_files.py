@@ -61,7 +61,7 @@ def test_tribodyn_run_writes_the_same_way(tmp_path):
     assert v.returncode == 0 and "SUNDIALS" in v.stdout and "netCDF-C" in v.stdout, v.stdout
 
 
-COMMON_ATTRS = ("study", "title", "case", "case_source", "tribodyn_version")
+COMMON_ATTRS = ("study", "title", "case", "case_source", "tribodyn_version", "source")
 
 
 def test_every_study_names_its_case_and_version_alike(ball):
@@ -76,3 +76,20 @@ def test_every_study_names_its_case_and_version_alike(ball):
         assert not missing, (case.study, missing)
         assert ds.attrs["study"] == case.study and ds.attrs["case_source"] == case.source_name
         assert ds.attrs["case"].strip() == case.text.strip()
+
+
+def test_files_with_the_former_attribute_names_read_with_the_current_ones(tmp_path):
+    # Before the common scheme (issue 12) the double-helical results named their case data_source / data_text
+    # and the hypoid results their mesh data mesh_data_file / mesh_data_text: tribodyn.load (and so
+    # tribodyn plot) gives them today's names.
+    import xarray as xr
+
+    old = tmp_path / "old.nc"
+    xr.Dataset({"x": ("x", [1.0])}, attrs={"study": "hypoid", "data_source": "a.toml", "data_text": "t = 1",
+                                           "mesh_data_file": "m.toml", "mesh_data_text": "[m]",
+                                           "mesh_data": "representative", "producer": "tribodyn-run (C++)"}).to_netcdf(old)
+    attrs = tribodyn.load(old).attrs
+    assert {k: attrs[k] for k in ("case_source", "case", "case_data_source", "case_data", "comment", "source")} == {
+        "case_source": "a.toml", "case": "t = 1", "case_data_source": "m.toml", "case_data": "[m]",
+        "comment": "mesh data: representative", "source": "tribodyn-run (C++)"}
+    assert not {"data_source", "data_text", "mesh_data_file", "mesh_data_text", "mesh_data", "producer"} & set(attrs)

@@ -4,7 +4,6 @@
 
 #include "tribodyn/errors.hpp"
 #include "tribodyn/studies/parallel_points.hpp"
-#include "tribodyn/version.hpp"
 
 namespace tribodyn::studies {
 
@@ -163,11 +162,7 @@ ResultSet run_double_helical_study(const DoubleHelicalCase& c, unsigned threads,
     add_sweep(s, "speed_sweep_", "speed", c.sweep_speeds_rad_s, "rad/s", "input (sun) speed",
               {pts.begin(), pts.begin() + ns});
     add_sweep(s, "torque_sweep_", "torque", c.sweep_torques_N_m, "N m", "input torque", {pts.begin() + ns, pts.end()});
-    s.attribute("study", "double_helical_planetary");
-    s.attribute("title", c.title);
-    s.attribute("data_source", c.source_name);
-    s.attribute("data_text", c.text);
-    s.attribute("tribodyn_version", tribodyn::version());
+    add_case_attributes(s, "double_helical_planetary", c.title, c.text, c.source_name, producer);
     s.attribute("nominal_contact_model", c.tribology.contact_model);
     s.attribute("sweep_contact_model", "analytical");
     s.attribute("coupling_tolerance", c.tribology.load_tolerance);
@@ -178,7 +173,6 @@ ResultSet run_double_helical_study(const DoubleHelicalCase& c, unsigned threads,
                 "integrator's dense output)");
     s.attribute("amplitude_tolerance", double_helical_amplitude_tolerance);
     s.attribute_integer("samples_per_mesh_cycle", c.simulation.samples_per_cycle);
-    s.attribute("producer", producer);
     return s;
 }
 

@@ -8,7 +8,6 @@
 #include "tribodyn/studies/ehl_contact.hpp"
 #include "tribodyn/studies/parallel_points.hpp"
 #include "tribodyn/tribology/film_formulas.hpp"
-#include "tribodyn/version.hpp"
 
 namespace tribodyn::studies {
 
@@ -163,10 +162,7 @@ ResultSet ehl_contact_results(const EhlContactCase& c, const std::vector<PointCo
     per_point("hamrock_dowson_minimum_film", "m", "Hamrock-Dowson (1977) isothermal minimum film, same inputs",
               hd(tribology::hamrock_dowson_minimum_film_m));
 
-    s.attribute("study", "ehl_contact");
-    s.attribute("title", c.title);
-    s.attribute("case", c.text);
-    s.attribute("case_source", c.source_name);
+    add_case_attributes(s, "ehl_contact", c.title, c.text, c.source_name, producer);
     s.attribute("sweep_variable", c.sweep_variable);
     s.attribute("reduced_modulus", c.contact.reduced_modulus_Pa);
     s.attribute("radius_x", c.contact.radius_x_m);
@@ -183,8 +179,6 @@ ResultSet ehl_contact_results(const EhlContactCase& c, const std::vector<PointCo
                 "each point stopped when its finest-grid residual was <= residual_fraction x the estimated truncation "
                 "error, the estimated algebraic film error < algebraic_fraction x the change from the next coarser "
                 "grid (and < film_tolerance x the film) and the load balanced to 1e-3; grid_change_* is that change");
-    s.attribute("tribodyn_version", tribodyn::version());
-    s.attribute("producer", producer);
     return s;
 }
 

@@ -1,6 +1,5 @@
 #include "tribodyn/studies/hypoid_results.hpp"
 
-#include "tribodyn/version.hpp"
 
 namespace tribodyn::studies {
 
@@ -47,10 +46,7 @@ ResultSet hypoid_result_set(const HypoidCase& c, const HypoidResult& r, const st
         {"power_loss", "pair", &r.power_loss_W, "W", "friction power loss per pair"},
     };
     for (const auto& [name, dim, m, units, ln] : tables) s.add(name, {"time", dim}, rows(*m), units, ln);
-    s.attribute("study", "hypoid");
-    s.attribute("title", c.title);
-    s.attribute("case", c.text);            // the attribute names every study uses (docs/results.md)
-    s.attribute("case_source", c.source_name);
+    add_case_attributes(s, "hypoid", c.title, c.text, c.source_name, producer);
     s.attribute("model_type", c.design.torsional_only ? "torsional" : "complete");
     s.attribute("backlash_m", c.design.backlash_m);
     s.attribute("mesh_order", r.mesh_order);
@@ -61,12 +57,11 @@ ResultSet hypoid_result_set(const HypoidCase& c, const HypoidResult& r, const st
     s.attribute_integer("integrator_steps", (long long)r.stats.steps);
     s.attribute_integer("rhs_evaluations", (long long)r.stats.rhs_evaluations);
     s.attribute("wall_time_s", r.wall_time_s);
-    s.attribute("tribodyn_version", tribodyn::version());
-    s.attribute("mesh_data", "representative (scripts/make_hypoid_mesh_data.py), not measured");
-    // The file itself, so that a result can be traced to (and rerun with) the tooth-contact data it used.
-    s.attribute("mesh_data_file", c.mesh_data_path);
-    s.attribute("mesh_data_text", c.mesh_data_text);
-    s.attribute("producer", producer);
+    s.attribute("comment", "mesh data: representative (scripts/make_hypoid_mesh_data.py), not measured");
+    // The data file the case read (its tooth-contact data), named as a Python case's DATA file: a result can
+    // be traced to (and rerun with) the data it used.
+    s.attribute("case_data_source", c.mesh_data_path);
+    s.attribute("case_data", c.mesh_data_text);
     return s;
 }
 

@@ -5,7 +5,6 @@
 #include <tuple>
 
 #include "tribodyn/errors.hpp"
-#include "tribodyn/version.hpp"
 
 namespace tribodyn::studies {
 
@@ -145,12 +144,7 @@ ResultSet planetary_hev_results(const PlanetaryHevCase& c, const std::vector<Res
     s.attribute("extremes_tolerance", planetary_extremes_tolerance);
     s.attribute("means_tolerance", planetary_means_tolerance);
     s.attribute("continuation", c.continuation);
-    s.attribute("case", c.text);
-    s.attribute("case_source", c.source_name);
-    s.attribute("title", c.title);
-    s.attribute("study", "planetary_hev");
-    s.attribute("tribodyn_version", tribodyn::version());
-    s.attribute("producer", producer);
+    add_case_attributes(s, "planetary_hev", c.title, c.text, c.source_name, producer);
     return s;
 }
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "tribodyn/version.hpp"
+
 namespace tribodyn::studies {
 
 void ResultSet::dimension(const std::string& name, std::size_t size) {
@@ -61,6 +63,16 @@ void ResultSet::attribute(const std::string& name, double number) {
 
 void ResultSet::attribute_integer(const std::string& name, long long integer) {
     attrs_.push_back({name, ArrayType::Int64, "", 0.0, integer});
+}
+
+void add_case_attributes(ResultSet& s, const std::string& study, const std::string& title, const std::string& case_text,
+                         const std::string& case_source, const std::string& producer) {
+    s.attribute("study", study);
+    s.attribute("title", title);
+    s.attribute("case", case_text);
+    s.attribute("case_source", case_source);
+    s.attribute("tribodyn_version", tribodyn::version());
+    s.attribute("source", "tribodyn " + tribodyn::version() + " (" + producer + ")");
 }
 
 }  // namespace tribodyn::studies

@@ -67,8 +67,8 @@ def point_and_sweeps(data, executor, tick):
 def study_attributes(data) -> dict:
     """The results' global attributes (both front ends write them)."""
     return {
-        "study": "double_helical_planetary", "title": data.title, "data_source": data.source_name,
-        "data_text": data.text, "tribodyn_version": __version__,
+        "study": "double_helical_planetary", "title": data.title, "case_source": data.source_name,
+        "case": data.text, "tribodyn_version": __version__,
         "nominal_contact_model": data.tribology["contact_model"], "sweep_contact_model": FAST,
         "coupling_tolerance": data.tribology["load_tolerance"],
         "nominal_input_torque_N_m": data.nominal.input_torque, "nominal_input_speed_rad_s": data.nominal.input_speed,

@@ -25,7 +25,7 @@ def record(case, ds) -> xr.Dataset:
         raise _core.InputError(f"{case.source_name}: run() returned {type(ds).__name__}; expected an xarray.Dataset")
     ds.attrs.setdefault("study", case.study)
     ds.attrs.setdefault("title", str(case.data.get("title", "")))
-    ds.attrs.setdefault("producer", "tribodyn (Python)")
+    ds.attrs.setdefault("source", f"tribodyn {_core.__version__} (Python front end)")   # as add_case_attributes
     ds.attrs.update(case_kind="python", case_source=case.source_name, case=case.text,
                     case_data_source=case.data_source, case_data=case.data_toml,
                     tribodyn_version=_core.__version__)

@@ -57,4 +57,10 @@ private:
     std::vector<ResultAttribute> attrs_;
 };
 
+/// The global attributes every study's results carry, under the same names (docs/results.md; CF globals where
+/// they fit): `study`, `title` (CF), `case` (the case text as run), `case_source` (the file it came from),
+/// `tribodyn_version`, and `source` (CF: how the data were made, "tribodyn <version> (<front end>)").
+void add_case_attributes(ResultSet& s, const std::string& study, const std::string& title, const std::string& case_text,
+                         const std::string& case_source, const std::string& producer);
+
 }  // namespace tribodyn::studies
