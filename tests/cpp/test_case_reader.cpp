@@ -118,3 +118,13 @@ TEST(CaseReader, EhlCaseSkipsTheSweepChecksOfAFailedSweepVariable) {
     ASSERT_EQ(lines_of(m).size(), 1u) << m;
     EXPECT_NE(m.find("key 'sweep.variable': value \"temperature\" is not allowed"), std::string::npos) << m;
 }
+
+TEST(CaseReader, AnUnreadableDataSheetIsOneLine) {
+    // The oil curve cannot be made from a data sheet value that failed: its optional beta is still read (not
+    // reported as an unknown key as well).
+    const std::string path = "tests/data/planetary_short.toml";
+    const std::string text = replaced(read_source_file(path), "kinematic_viscosity_40C = 680e-6", "kinematic_viscosity_40C = \"x\"");
+    const std::string m = input_error_message([&] { studies::parse_planetary_hev_case(text, path); });
+    ASSERT_EQ(lines_of(m).size(), 1u) << m;
+    EXPECT_NE(m.find("key 'lubricant.kinematic_viscosity_40C': \"x\" is not a number"), std::string::npos) << m;
+}

@@ -119,6 +119,11 @@ tribology::Lubricant read_lubricant(CaseReader& r, const std::vector<KeySpec>& s
     if (!r.has("lubricant.roelands_pressure_index"))
         r.report("lubricant.roelands_pressure_index", "missing; expected the Roelands pressure index Z (mineral oils 0.6-0.8) with the data sheet");
     oil.roelands_pressure_index = N(r, s, "lubricant.roelands_pressure_index");
+    // An optional beta overrides the curve's slope; read before the curve so that it is checked (and known)
+    // even when the curve cannot be made.
+    const std::string beta = "lubricant.temperature_viscosity";
+    const bool stated_beta = r.has(beta);
+    if (stated_beta) l.temperature_viscosity_per_K = N(r, s, beta);
     std::optional<tribology::LubricantModel> model;
     // The curve through the data sheet, only from values that were read (else the stand-ins' oil).
     if (!r.valid({nu40, nu100, "lubricant.roelands_pressure_index", "lubricant.density", "lubricant.density_temperature",
@@ -134,9 +139,9 @@ tribology::Lubricant read_lubricant(CaseReader& r, const std::vector<KeySpec>& s
         return l;
     }
     try {
+        const double stated = l.temperature_viscosity_per_K;
         l = model->at(T, l);
-        l.temperature_viscosity_per_K = r.has("lubricant.temperature_viscosity") ? N(r, s, "lubricant.temperature_viscosity")
-                                                                               : model->temperature_viscosity_per_K(T);
+        l.temperature_viscosity_per_K = stated_beta ? stated : model->temperature_viscosity_per_K(T);
     } catch (const InputError& e) {
         r.report("lubricant.temperature", e.what());
     }
