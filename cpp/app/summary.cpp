@@ -100,10 +100,10 @@ Summary planetary(const ResultSet& s) {
         for (auto i : order) out.push_back(k < 0 ? v[m * nv + i] : v[(m * nv + i) * nk + std::size_t(k)]);
         return out;
     };
-    auto nearest = [&](double speed) {   // analysis.nearest_speed on the sorted speeds
+    auto nearest = [&](double speed) {   // analysis.nearest_speed on the sorted speeds (-1: none)
         std::vector<double> distance;
         for (double v : speeds) distance.push_back(std::abs(v - speed));
-        return std::size_t(summary::nanargmin(distance));
+        return summary::nanargmin(distance);
     };
     Summary out;
     std::vector<std::vector<std::string>> rows;
@@ -126,8 +126,10 @@ Summary planetary(const ResultSet& s) {
             const long thinnest = summary::nanargmin(film);
             const auto inefficiency = along("inefficiency", m, -1);
             std::string ineff;
-            for (double kmh : kInefficiencySpeedsKmh)
-                ineff += (ineff.empty() ? "" : " / ") + num(inefficiency[nearest(kmh * kKmh)], 100, ".2f");
+            for (double kmh : kInefficiencySpeedsKmh) {
+                const long i = nearest(kmh * kKmh);
+                ineff += (ineff.empty() ? "" : " / ") + num(i < 0 ? NAN : inefficiency[std::size_t(i)], 100, ".2f");
+            }
             rows.push_back({modes[m], mesh,
                             num(worst < 0 ? NAN : p2p[worst], 1e6, ".2f") + " (" +
                                 num(worst < 0 ? NAN : speeds[worst], 3.6, ".0f") + ")",
@@ -173,9 +175,9 @@ Summary hypoid(const ResultSet& s) {
         {"mesh efficiency (mean, lowest)", num(summary::nanmean(efficiency), 100, ".2f") + " %, " +
                                                num(summary::nanmin(efficiency), 100, ".2f") + " %"},
         {"friction power loss (mean)", num(summary::nanmean(values(get(s, "total_power_loss"))), 1, ".1f") + " W"}};
-    if (text_attribute(s, "model_type") != "torsional" && find(s, "bearing_force")) {
-        const auto& dofs = get(s, "dof").strings;
-        const std::size_t nd = dofs.size(), d = std::size_t(std::find(dofs.begin(), dofs.end(), "gear_x") - dofs.begin());
+    const std::vector<std::string> dofs = find(s, "dof") ? get(s, "dof").strings : std::vector<std::string>{};
+    const std::size_t nd = dofs.size(), d = std::size_t(std::find(dofs.begin(), dofs.end(), "gear_x") - dofs.begin());
+    if (text_attribute(s, "model_type") != "torsional" && find(s, "bearing_force") && d < nd) {
         const auto force = values(get(s, "bearing_force"));   // (time, dof)
         std::vector<double> magnitude;
         for (std::size_t i = 0; i * nd < force.size(); ++i) magnitude.push_back(std::abs(force[i * nd + d]));

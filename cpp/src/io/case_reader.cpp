@@ -145,9 +145,7 @@ bool close_to(const std::string& written, const std::string& meant) {
     const std::size_t d = edit_distance(written, meant);
     return d > 0 && d <= std::max<std::size_t>(2, meant.size() / 6) && 3 * d < meant.size();
 }
-}  // namespace
 
-namespace {
 /// True when `a` is `b` or a key under table `b`, or the other way round.
 bool same_or_nested(const std::string& a, const std::string& b) {
     const auto within = [](const std::string& inner, const std::string& outer) {
@@ -208,8 +206,8 @@ void CaseReader::fail(const std::string& key, const std::string& message,
                       const std::vector<std::string>& depends_on) const {
     report(key, message, depends_on);
     throw_problems();
-    // A check skipped because its value had failed: that failure is among the problems thrown above. An
-    // empty list here would mean a caller passing a failed key that was never recorded.
+    // Skipped, and nothing recorded: its key was only set aside (covered by no line). Say it, rather than
+    // going on with a value known to be wrong.
     throw InputError(source_ + ": key '" + key + "': " + message);
 }
 
