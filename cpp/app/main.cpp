@@ -1,10 +1,13 @@
 // tribodyn-run: runs a case file without Python and writes the same NetCDF results as `tribodyn run`.
 // The case's `study` key chooses the study: planetary_hev (a sweep of operating points), hypoid (one
 // transient), ehl_contact (steady EHL point contacts, optionally swept) or double_helical_planetary (the
-// data file's coupled nominal point and speed / torque sweeps with the analytical contact model). Exit codes: 0 done, 2 bad
-// input or usage (file:line: key ...), 3 solver failure (reason and where), 1 anything else.
+// data file's coupled nominal point and speed / torque sweeps with the analytical contact model). A run ends with the
+// study's summary table and warnings on stdout (as `tribodyn run`; none with --quiet). Exit codes: 0 done, 2 bad
+// input or usage (file:line: key ..., a line per problem of the case file), 3 solver failure (reason and where),
+// 1 anything else.
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -12,6 +15,7 @@
 #include "netcdf_file.hpp"
 #include "progress.hpp"
 #include "result_file.hpp"
+#include "summary.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/case_reader.hpp"
 #include "tribodyn/studies/double_helical_results.hpp"
@@ -33,8 +37,11 @@ struct Options {
     bool quiet = false, validate_only = false, version = false;
 };
 
+// The front end in the results' `source` attribute ("tribodyn <version> (tribodyn-run, C++)").
+const char* kProducer = "tribodyn-run, C++";
+
 const char* kUsage =
-    "usage: tribodyn-run CASE.toml -o RESULTS.nc [--threads N] [--quiet]\n"
+    "usage: tribodyn-run CASE.toml -o RESULTS.nc [--threads N] [--quiet]   (--quiet: no progress, no summary)\n"
     "       tribodyn-run --validate CASE.toml\n"
     "       tribodyn-run --version      (with the compiler's and every library's version)\n";
 
@@ -88,7 +95,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
                 }
             },
             [&](size_t, size_t done) { bar.set(double(done * nv)); });  // a finished chain = its nv points
-        return studies::planetary_hev_results(c, points, "tribodyn-run (C++)");
+        return studies::planetary_hev_results(c, points, kProducer);
     }
     studies::for_each_point(
         n, o.threads,
@@ -101,7 +108,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
             }
         },
         [&](size_t, size_t done) { bar.set(double(done)); });
-    return studies::planetary_hev_results(c, points, "tribodyn-run (C++)");
+    return studies::planetary_hev_results(c, points, kProducer);
 }
 
 studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
@@ -112,7 +119,7 @@ studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
     }
     app::Progress bar("hypoid transient", "s simulated", c.simulation.duration_s, o.quiet);
     const auto res = studies::run_hypoid_case(c, [&](double f) { bar.set(f * c.simulation.duration_s); });
-    return studies::hypoid_result_set(c, res, "tribodyn-run (C++)");
+    return studies::hypoid_result_set(c, res, kProducer);
 }
 
 studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
@@ -124,7 +131,7 @@ studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
     app::Progress bar("EHL points", "pt", double(c.points.size()), o.quiet);
     const auto res =
         studies::run_ehl_contact_case(c, o.threads, [&](size_t done, size_t) { bar.set(double(done)); });
-    return studies::ehl_contact_results(c, res, "tribodyn-run (C++)");
+    return studies::ehl_contact_results(c, res, kProducer);
 }
 
 studies::ResultSet run_double_helical(io::CaseReader& r, const Options& o) {
@@ -135,7 +142,7 @@ studies::ResultSet run_double_helical(io::CaseReader& r, const Options& o) {
         return {};
     }
     app::Progress bar("double-helical points", "pt", double(n), o.quiet);
-    return studies::run_double_helical_study(c, o.threads, "tribodyn-run (C++)",
+    return studies::run_double_helical_study(c, o.threads, kProducer,
                                              [&](size_t done, size_t) { bar.set(double(done)); });
 }
 
@@ -144,13 +151,17 @@ int run(const Options& o) {
     const io::KeySpec study{"study", io::KeyKind::String, "-", "which study this case runs", "", -1e300, 1e300,
                             false, false, {"planetary_hev", "hypoid", "ehl_contact", "double_helical_planetary"}};
     const std::string name = r.string(study);
+    r.throw_problems();   // the study chooses the schema: nothing else can be read without it
     const studies::ResultSet results = name == "planetary_hev" ? run_planetary(r, o)
                                        : name == "hypoid"      ? run_hypoid(r, o)
                                        : name == "ehl_contact" ? run_ehl_contact(r, o)
                                                                : run_double_helical(r, o);
     if (o.validate_only) return 0;
     app::write_result_file(o.out_path, results);
-    if (!o.quiet) std::cerr << "wrote " << o.out_path << "\n";
+    if (!o.quiet) {   // on stdout, as `tribodyn run` prints them (progress and errors go to stderr)
+        if (const std::string summary = app::summary_report(results); !summary.empty()) std::cout << summary << "\n";
+        std::cout << "wrote " << o.out_path << "\n";
+    }
     return 0;
 }
 
@@ -179,7 +190,10 @@ int main(int argc, char** argv) {
         }
         return run(o);
     } catch (const tribodyn::InputError& e) {
-        std::cerr << "tribodyn-run: input error: " << one_line(e.what()) << "\n";
+        // Every problem of a case file, a line each (file:line: key ...).
+        std::istringstream problems(e.what());
+        for (std::string line; std::getline(problems, line);)
+            if (!line.empty()) std::cerr << "tribodyn-run: input error: " << line << "\n";
         return 2;
     } catch (const tribodyn::SolverError& e) {
         std::cerr << "tribodyn-run: solver error: " << one_line(e.what()) << "\n";
