@@ -88,8 +88,10 @@ def test_corpus_is_rejected_with_one_line_input_errors():
     assert CORPUS, "tests/data/fuzz/ holds the corpus"
     for path in CORPUS:
         text = path.read_bytes().decode("utf-8", errors="replace")
-        with pytest.raises(tribodyn.InputError):
+        with pytest.raises(tribodyn.InputError) as e:
             case_from_text(text, str(path))
+        message = str(e.value).strip()  # quoted user text with control characters is escaped: no stray lines
+        _problem_lines_are_well_formed(message.splitlines(), str(path), message)
 
 
 def test_mutated_cases_are_accepted_or_input_errors_in_python():

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "tribodyn/errors.hpp"
+#include "tribodyn/io/printable.hpp"
 #include "tribodyn/io/text_limits.hpp"
 
 namespace tribodyn::hypoid {
@@ -342,7 +343,7 @@ MeshData MeshData::from_string(const std::string& text, const std::string& sourc
     } catch (const toml::parse_error& e) {
         std::ostringstream s;
         s << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-          << e.description();
+          << io::printable(e.description());
         throw InputError(s.str());
     }
     return r.read();

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "tribodyn/errors.hpp"
+#include "tribodyn/io/printable.hpp"
 #include "tribodyn/io/text_limits.hpp"
 
 namespace tribodyn::io {
@@ -25,7 +26,7 @@ CaseReader::CaseReader(std::string text, std::string source)
     } catch (const toml::parse_error& e) {
         std::ostringstream s;
         s << source_ << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-          << e.description();
+          << printable(e.description());
         throw InputError(s.str());
     }
 }
@@ -64,7 +65,7 @@ int CaseReader::line_of(const std::string& key) const {
 namespace {
 std::string node_text(const toml::node& n) {
     std::ostringstream s;
-    if (auto v = n.as_string()) s << '"' << v->get() << '"';
+    if (auto v = n.as_string()) s << '"' << printable(v->get()) << '"';
     else if (auto d = n.as_floating_point()) s << d->get();
     else if (auto i = n.as_integer()) s << i->get();
     else if (auto b = n.as_boolean()) s << (b->get() ? "true" : "false");
@@ -273,7 +274,7 @@ const toml::node* CaseReader::lookup(const KeySpec& s, toml::table& holder) cons
     }
     if (written) {
         explained_.insert(written->first);  // one mistake, one line: not also an unknown key
-        bad_value(s, "missing, but line " + std::to_string(written->second) + " has '" + written->first +
+        bad_value(s, "missing, but line " + std::to_string(written->second) + " has '" + printable(written->first) +
                          "': did you mean '" + s.key + "'? expected " + describe(s));
     } else {
         bad_value(s, "missing; expected " + describe(s));
@@ -359,7 +360,7 @@ std::vector<std::string> CaseReader::string_list(const KeySpec& s) {
         }
         const std::string x = e.as_string()->get();
         if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end()) {
-            bad_value(s, "entry \"" + x + "\" is not allowed; expected " + describe(s));
+            bad_value(s, "entry \"" + printable(x) + "\" is not allowed; expected " + describe(s));
             return stand_in;
         }
         out.push_back(x);
@@ -401,7 +402,7 @@ void CaseReader::reject_unknown_keys(const std::vector<KeySpec>& schema) const {
         // A failed choice changes which keys are read: a key of the study left unread is then no mistake.
         if (selector_failed_ && in_schema(key)) continue;
         std::ostringstream s;
-        s << source_ << ":" << line << ": unknown key '" << key << "' (";
+        s << source_ << ":" << line << ": unknown key '" << printable(key) << "' (";
         const std::string* meant = nullptr;   // the closest key the study reads
         for (const auto& k : used_)
             if (close_to(key, k) && (!meant || edit_distance(key, k) < edit_distance(key, *meant))) meant = &k;
