@@ -47,17 +47,23 @@ DenseStatistics::Function dte_functions(const Oscillator& o) {
     };
 }
 using X = DenseStatistics::Extremes;
+
+// rtol 1e-10 (displacements to 1e-18 m, velocities to 1e-14 m/s): the integration error far below the
+// statistics' tolerances.
+IntegratorOptions precise() {
+    IntegratorOptions opt;
+    opt.rtol = 1e-10;
+    opt.atol_displacement_m = 1e-18;
+    opt.atol_velocity_m_s = 1e-14;
+    return opt;
+}
 }  // namespace
 
 TEST(DenseStatistics, ExtremesAndMeansOfAnOscillatorDoNotComeFromTheSamples) {
     // 10 periods sampled only twice: the samples cannot see the extremes; the dense output must.
     // Tolerances: extremes 1e-7 d_s, means 1e-7 (rtol 1e-10 integration; quadrature rtol 1e-9).
     Oscillator o;
-    IntegratorOptions opt;
-    opt.rtol = 1e-10;
-    opt.atol_displacement_m = 1e-18;
-    opt.atol_velocity_m_s = 1e-14;
-    Integrator integ(o.s, opt);
+    Integrator integ(o.s, precise());
     const double period = 2 * M_PI / o.w, tend = 10 * period;
     DenseStatistics st(1e-9);
     const int c = st.add_group(dte_functions(o), {{X::RateRoots, true, 1}, {}, {X::AtSteps, true}, {X::None, true}});
@@ -132,4 +138,65 @@ TEST(DenseStatistics, InvalidChannelsAreInputErrors) {
     EXPECT_THROW(st.add_group(f, {{X::RateRoots, false, 2}, {}}), tribodyn::InputError);  // outside the group
     EXPECT_THROW(st.add_group({}, {{}}), tribodyn::InputError);
     EXPECT_THROW(DenseStatistics(0.0), tribodyn::InputError);
+}
+
+namespace {
+// Channels (t / t_end)^k, k = 0 .. kmax, of a run of the oscillator over [0, t_end].
+struct PolynomialRun {
+    Oscillator o;
+    double tend = 0.0;
+    DenseStatistics st;
+    int c = 0;
+    PolynomialRun(int kmax, int max_depth, double rtol) : st(rtol) {
+        tend = 10 * 2 * M_PI / o.w;
+        const double T = tend;
+        c = st.add_group([kmax, T](double t, const Eigen::VectorXd&, const Eigen::VectorXd&, double* out) {
+            for (int k = 0; k <= kmax; ++k) out[k] = std::pow(t / T, k);
+        }, std::vector<DenseStatistics::Channel>(kmax + 1, {X::None, true}));
+        st.set_max_depth(max_depth);
+        Integrator integ(o.s, {});
+        integ.run(0.0, o.q0, o.v0, {tend}, {}, [&](const DenseOutput& d) { st.observe(d); });
+    }
+};
+}  // namespace
+
+TEST(DenseStatistics, QuadratureRulesAreExactForPolynomials) {
+    // Exact integrals t_end / (k + 1). The 7/15 rule (taken directly where no bisection is allowed) is exact
+    // to degree 22; with bisection allowed, the 3/7 rule is tried first: exact to degree 10, and accepted
+    // alone where its 3-point Gauss part (exact to degree 5) agrees, i.e. for degree <= 5 with 7 evaluations
+    // per piece instead of 15. Tolerance 1e-12: rounding of the sums over the pieces.
+    PolynomialRun k15(22, 0, 1e-9);
+    for (int k = 0; k <= 22; ++k) EXPECT_NEAR(k15.st.integral(k15.c + k) / (k15.tend / (k + 1)), 1.0, 1e-12) << k;
+    PolynomialRun k7(5, 3, 1e-9), k15_low(5, 0, 1e-9);
+    for (int k = 0; k <= 5; ++k) {
+        EXPECT_NEAR(k7.st.integral(k7.c + k) / (k7.tend / (k + 1)), 1.0, 1e-12) << k;
+        EXPECT_LT(k7.st.integral_error(k7.c + k), 1e-12 * k7.tend) << k;
+    }
+    EXPECT_EQ(15 * k7.st.evaluations(), 7 * k15_low.st.evaluations());  // same pieces, 7 instead of 15 nodes
+    // Degrees 6-10: the 3/7 rule is exact but its error estimate |K7 - G3| is not zero, so it is not
+    // accepted on trust: the panels are bisected and finish with the 7/15 rule; still exact.
+    PolynomialRun mid(10, 3, 1e-9);
+    for (int k = 6; k <= 10; ++k) EXPECT_NEAR(mid.st.integral(mid.c + k) / (mid.tend / (k + 1)), 1.0, 1e-12) << k;
+}
+
+TEST(DenseStatistics, AcceptedQuadratureErrorsBoundTheTrueErrors) {
+    // A smooth non-polynomial integrand, exp(t / tau) with tau = t_end / 8, and the DTE^2 of the oscillator
+    // (mean d_s^2 + d0^2 / 2 over whole periods): at rtol 1e-6 the sum of the accepted error estimates bounds
+    // the true error and stays within rtol of the integral.
+    Oscillator o;
+    const double period = 2 * M_PI / o.w, tend = 10 * period, tau = tend / 8;
+    DenseStatistics st(1e-6);
+    const int c = st.add_group([&](double t, const Eigen::VectorXd& q, const Eigen::VectorXd&, double* out) {
+        out[0] = std::exp(t / tau);
+        out[1] = o.dte(q) * o.dte(q);
+    }, {{X::None, true}, {X::None, true}});
+    Integrator integ(o.s, precise());
+    integ.run(0.0, o.q0, o.v0, {tend}, {}, [&](const DenseOutput& d) { st.observe(d); });
+    const double exact = tau * (std::exp(tend / tau) - 1.0);
+    EXPECT_LE(std::abs(st.integral(c) - exact), st.integral_error(c) + 1e-14 * exact);
+    EXPECT_LE(st.integral_error(c), 1e-6 * exact);
+    const double exact2 = (o.ds * o.ds + 0.5 * o.d0 * o.d0) * tend;
+    // plus the integration error of the DTE itself (rtol 1e-10)
+    EXPECT_LE(std::abs(st.integral(c + 1) - exact2), st.integral_error(c + 1) + 1e-8 * exact2);
+    EXPECT_LE(st.integral_error(c + 1), 1e-6 * exact2);
 }

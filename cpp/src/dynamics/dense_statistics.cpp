@@ -13,19 +13,30 @@ namespace tribodyn::dynamics {
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Gauss-Kronrod 7/15 on [-1, 1]: Kronrod abscissae (positive half, the odd ones are the Gauss nodes) and
-// weights, Gauss weights of the nodes xk[1], xk[3], xk[5], xk[7] = 0. (Checked in test_dense_statistics:
-// the rule integrates x^k exactly up to k = 22.)
-constexpr double xk[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                          0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                          0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                          0.207784955007898467600689403773245, 0.0};
-constexpr double wk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                          0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                          0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                          0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr double wg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                          0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+// Gauss-Kronrod rules on [-1, 1]: Kronrod abscissae (positive half, descending to 0; the odd ones are the
+// Gauss nodes) and weights, and the Gauss weights of the odd nodes. (Checked in test_dense_statistics: the
+// 7/15 rule integrates x^k exactly up to k = 22, the 3/7 rule up to k = 10, their Gauss parts up to 12, 4.)
+struct Rule {
+    int half;  // positive nodes including 0
+    const double *xk, *wk, *wg;
+};
+// 3/7: Kronrod's extension of the 3-point Gauss rule (Gauss nodes sqrt(3/5), 0; weights 5/9, 8/9).
+constexpr double xk7[4] = {0.960491268708020283423507092629080, 0.774596669241483377035853079956480,
+                           0.434243749346802558002071502844628, 0.0};
+constexpr double wk7[4] = {0.104656226026467265193823857192073, 0.268488089868333440728569280666710,
+                           0.401397414775962222905051818618432, 0.450916538658474142345110087045571};
+constexpr double wg3[2] = {0.555555555555555555555555555555556, 0.888888888888888888888888888888889};
+constexpr double xk15[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                            0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                            0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                            0.207784955007898467600689403773245, 0.0};
+constexpr double wk15[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                            0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                            0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                            0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr double wg7[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                           0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+constexpr Rule kronrod7{4, xk7, wk7, wg3}, kronrod15{8, xk15, wk15, wg7};
 }  // namespace
 
 DenseStatistics::DenseStatistics(double integral_rtol, int max_segment_steps)
@@ -135,7 +146,10 @@ void DenseStatistics::process_segment(bool starts, bool ends) {
             double a = A;
             for (double t = next_break_ ? next_break_(A) : B; a < B; t = next_break_ ? next_break_(t) : B) {
                 const double b = std::min(t, B);
-                if (b - a > 64 * DBL_EPSILON * std::abs(b)) integrate(g, a, b, scale.data(), 0);
+                if (b - a > 64 * DBL_EPSILON * std::abs(b)) {
+                    piece_ = b - a;
+                    integrate(g, a, b, scale.data(), 0);
+                }
                 a = b;
             }
         }
@@ -204,50 +218,74 @@ void DenseStatistics::locate_rate_root(const Group& g, int c, double t0, double 
     include(g.first + c, work_[c]);
 }
 
-// One 7/15 panel: the Kronrod estimate, the integral of |f|, and QUADPACK's error estimate: |K15 - G7|
-// scaled by the integrand's variation on the panel, min(1, (200 |K15 - G7| / var)^1.5) var, which does not
-// refine a smooth integrand whose Gauss and Kronrod values already agree to a few digits.
-void DenseStatistics::kronrod(const Group& g, double a, double b, Eigen::VectorXd& k15, Eigen::VectorXd& err,
-                              Eigen::VectorXd& abs15) {
-    const int n = static_cast<int>(g.channels.size());
+// One panel by the 3/7 (points = 7) or 7/15 rule: the Kronrod estimate, the integral of |f|, and an error
+// estimate. 7/15: QUADPACK's, |K15 - G7| scaled by the integrand's variation on the panel,
+// min(1, (200 |K15 - G7| / var)^1.5) var, which does not refine a smooth integrand whose Gauss and Kronrod
+// values already agree to a few digits. 3/7: |K7 - G3| itself, the error of the 3-point Gauss value, an
+// upper estimate of the 7-point value's (exact to degree 10 against 5): no such heuristic is needed to make
+// it pessimistic.
+void DenseStatistics::kronrod(const Group& g, double a, double b, int points, Eigen::VectorXd& k,
+                              Eigen::VectorXd& err, Eigen::VectorXd& absf) {
+    const Rule& rule = points == 7 ? kronrod7 : kronrod15;
+    const int n = static_cast<int>(g.channels.size()), m = 2 * rule.half - 1;
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    Eigen::MatrixXd f(n, 15);
-    Eigen::VectorXd g7 = Eigen::VectorXd::Zero(n), w(15);
-    k15.setZero(n);
-    abs15.setZero(n);
-    for (int i = 0, j = 0; i < 8; ++i) {
-        for (int side = 0; side < (i == 7 ? 1 : 2); ++side, ++j) {
-            evaluate(g, mid + (side ? -1 : 1) * half * xk[i], f.col(j).data());
-            w[j] = wk[i];
-            k15 += wk[i] * f.col(j);
-            abs15 += wk[i] * f.col(j).cwiseAbs();
-            if (i % 2 == 1) g7 += wg[i / 2] * f.col(j);
+    Eigen::MatrixXd f(n, m);
+    Eigen::VectorXd gauss = Eigen::VectorXd::Zero(n), w(m);
+    k.setZero(n);
+    absf.setZero(n);
+    for (int i = 0, j = 0; i < rule.half; ++i) {
+        for (int side = 0; side < (i == rule.half - 1 ? 1 : 2); ++side, ++j) {
+            evaluate(g, mid + (side ? -1 : 1) * half * rule.xk[i], f.col(j).data());
+            w[j] = rule.wk[i];
+            k += rule.wk[i] * f.col(j);
+            absf += rule.wk[i] * f.col(j).cwiseAbs();
+            if (i % 2 == 1) gauss += rule.wg[i / 2] * f.col(j);
         }
     }
     err.resize(n);
     for (int c = 0; c < n; ++c) {
-        const double mean = 0.5 * k15[c], var = half * (w.array() * (f.row(c).transpose().array() - mean).abs()).sum();
-        const double diff = half * std::abs(k15[c] - g7[c]);
+        const double diff = half * std::abs(k[c] - gauss[c]);
+        if (points == 7) {
+            err[c] = diff;
+            continue;
+        }
+        const double mean = 0.5 * k[c], var = half * (w.array() * (f.row(c).transpose().array() - mean).abs()).sum();
         err[c] = var > 0 ? var * std::min(1.0, std::pow(200 * diff / var, 1.5)) : diff;
     }
-    k15 *= half;
-    abs15 *= half;
+    k *= half;
+    absf *= half;
 }
 
+// Where the panel may still be bisected, the 3/7 rule, and its halves if it misses the tolerance; on a panel
+// that will not be bisected (at max_depth), the 3/7 rule and, if it misses, the 7/15 rule, which is accepted
+// with its error estimate. A whole piece that cannot be bisected (max_depth 0) takes the 7/15 rule directly:
+// pieces are long (in the planetary sweep 3/7 met the tolerance on 30 % of them, 66 % of the panels after
+// three bisections), so 7 + 15 evaluations would mostly replace 15.
 void DenseStatistics::integrate(const Group& g, double a, double b, double* scale, int depth) {
-    Eigen::VectorXd k15, err, abs15;
-    kronrod(g, a, b, k15, err, abs15);
+    Eigen::VectorXd k, err, absf;
     const int n = static_cast<int>(g.channels.size());
-    bool ok = true;
-    for (int c = 0; c < n && ok; ++c) {
-        if (!g.channels[c].integral) continue;
-        // Relative to the larger of this panel's and the whole segment's first estimate of |f|, so
-        // that a panel where f nearly vanishes is not refined for nothing.
-        if (depth == 0) scale[c] = abs15[c];
-        const double s = std::max(abs15[c], scale[c] * (b - a) / (segment_.back().t_end - segment_.front().t_begin));
-        ok = err[c] <= rtol_ * s || !std::isfinite(k15[c]);
+    auto converged = [&]() {
+        if (depth == 0) std::copy(absf.data(), absf.data() + n, scale);
+        for (int c = 0; c < n; ++c) {
+            if (!g.channels[c].integral) continue;
+            // Relative to the larger of this panel's and the whole piece's first estimate of |f| (its share
+            // of it by length), so that a panel where f nearly vanishes is not refined for nothing.
+            const double s = std::max(absf[c], scale[c] * (b - a) / piece_);
+            if (!(err[c] <= rtol_ * s || !std::isfinite(k[c]))) return false;
+        }
+        return true;
+    };
+    const bool leaf = depth >= max_depth_ || !(b - a > 64 * DBL_EPSILON * std::abs(b));
+    bool ok = false;
+    if (!(leaf && depth == 0)) {
+        kronrod(g, a, b, 7, k, err, absf);
+        ok = converged();
     }
-    if (!ok && depth < max_depth_ && b - a > 64 * DBL_EPSILON * std::abs(b)) {
+    if (!ok && leaf) {
+        kronrod(g, a, b, 15, k, err, absf);
+        ok = converged();
+    }
+    if (!ok && !leaf) {
         const double m = 0.5 * (a + b);
         integrate(g, a, m, scale, depth + 1);
         integrate(g, m, b, scale, depth + 1);
@@ -255,7 +293,7 @@ void DenseStatistics::integrate(const Group& g, double a, double b, double* scal
     }
     for (int c = 0; c < n; ++c) {
         if (!g.channels[c].integral) continue;
-        integral_[g.first + c] += k15[c];
+        integral_[g.first + c] += k[c];
         error_[g.first + c] += err[c];
     }
 }

@@ -6,9 +6,11 @@
 // The steps' polynomials are kept over one segment, the interval between two restarts (breakpoints or
 // roots: the only places where the right-hand side, and so the quantities, may jump), and the segment is
 // processed when it ends (or after `max_segment_steps` steps, as two panels of one smooth interval):
-//  - integrals: adaptive Gauss-Kronrod (7/15 points, bisection) over the segment (split at the known kinks,
-//    set_breaks), every channel of the group to error <= rtol * integral of |f|, with QUADPACK's error
-//    estimate (|K15 - G7| scaled by the integrand's variation), at most 3 bisections deep (kinks and cusps,
+//  - integrals: adaptive Gauss-Kronrod over the segment (split at the known kinks, set_breaks), every
+//    channel of the group to error <= rtol * integral of |f|: per panel the 3/7-point rule first, accepted
+//    if |K7 - G3| (the 3-point value's error, an upper estimate of the 7-point value's) meets the tolerance
+//    (a smooth piece: 7 evaluations), else the 7/15-point rule with QUADPACK's error estimate (|K15 - G7|
+//    scaled by the integrand's variation) and bisection, at most 3 bisections deep (kinks and cusps,
 //    e.g. a clamped friction law or a film formula at vanishing load, are not chased further); the accepted
 //    estimates, pessimistic for such integrands, are summed and reported (integral_error);
 //  - extremes, per step piece [a, b] at the nodes a, (a + b)/2, b (at a segment's ends moved inside by
@@ -85,8 +87,8 @@ private:
     void step_extremes(const Group& g, double ta, double tb);
     void locate_rate_root(const Group& g, int c, double t0, double r0, double t1, double r1);
     void integrate(const Group& g, double a, double b, double* resabs_scale, int depth);
-    void kronrod(const Group& g, double a, double b, Eigen::VectorXd& k15, Eigen::VectorXd& g7,
-                 Eigen::VectorXd& abs15);
+    void kronrod(const Group& g, double a, double b, int points, Eigen::VectorXd& k, Eigen::VectorXd& err,
+                 Eigen::VectorXd& absf);
 
     std::function<double(double)> next_break_;
     int max_depth_ = 3;
@@ -101,6 +103,7 @@ private:
     Eigen::VectorXd q_, v_, work_;
     Eigen::VectorXd shared_;  // a group's values at shared_t_, the end of the step just processed
     double shared_t_ = 0.0;
+    double piece_ = 0.0;  // length of the piece being integrated (between breaks)
 };
 
 }  // namespace tribodyn::dynamics
