@@ -50,15 +50,16 @@ TEST(GreenwoodTripp, F52MatchesHighPrecisionQuadrature) {
     EXPECT_NEAR(greenwood_tripp_F52(30.0) / 3.282961968135747e-201, 1.0, 1e-9);
 }
 
-TEST(GreenwoodTripp, F2ClosedFormMatchesQuadratureAndExact) {
-    // Closed form (1 + l^2) Phi_c(l) - l phi(l) vs the general quadrature F_n(2, l) and mpmath.
-    // Tolerance 1e-11 relative: the closed form loses ~ lambda^4 ulps to cancellation near lambda = 3
-    // (measured 5e-14 at 3), quadrature is used beyond 3.
+TEST(GreenwoodTripp, F2MatchesQuadratureAndExact) {
+    // F_2 (the table of ln F_2 on [-3, 10], the closed form (1 + l^2) Phi_c(l) - l phi(l) below, the
+    // quadrature above) vs the general quadrature F_n(2, l) and mpmath. Tolerance 1e-11 relative (the
+    // closed form loses ~ lambda^4 ulps to cancellation near lambda = 3, measured 5e-14 at 3; the table
+    // ~1e-13).
     for (const Ref& r : kRef) {
         EXPECT_NEAR(greenwood_tripp_F2(r.lambda) / r.f2, 1.0, 1e-11) << "lambda = " << r.lambda;
         EXPECT_NEAR(greenwood_tripp_Fn(2.0, r.lambda) / r.f2, 1.0, 1e-12) << "lambda = " << r.lambda;
     }
-    for (double l = -3.0; l <= 3.0; l += 0.125)
+    for (double l = -5.0; l <= 3.0; l += 0.125)
         EXPECT_NEAR(greenwood_tripp_F2(l), greenwood_tripp_Fn(2.0, l), 1e-13 * greenwood_tripp_F2(l)) << l;
     // Exact small orders: F_0 = Phi_c, F_1 = phi - l Phi_c (tolerance 1e-12 relative).
     for (double l : {0.0, 0.7, 2.0, 4.5}) {
@@ -166,19 +167,27 @@ TEST(GreenwoodTripp, BadInputNamesTheArgument) {
     EXPECT_NE(message([&] { asperity_area(r, 1e-6, 1.0); }).find("roughness_parameter"), std::string::npos);
 }
 
-TEST(GreenwoodTripp, F52TableMatchesTheQuadratureEverywhere) {
-    // The tabulated F_5/2 (quintic Hermite in ln F, h = 1/32 on [-3, 10]) against the quadrature it was
-    // built from, at 13 001 points including the nodes, the midpoints and both ends of the table:
-    // 1e-12 relative (the error bound h^6/46080 max|g^(6)| is ~1e-13), continuous where it meets the
-    // quadrature.
-    double worst = 0;
+TEST(GreenwoodTripp, TablesMatchTheQuadratureEverywhere) {
+    // The tabulated F_5/2 and F_2 (quintic Hermite in ln F, h = 1/32 on [-3, 10]) against the quadrature
+    // they were built from, at 13 001 points including the nodes, the midpoints and both ends of the table:
+    // 1e-12 relative (the error bound h^6/46080 max|g^(6)| is ~1e-13), continuous where they meet the
+    // quadrature (F_5/2) or the closed form (F_2 below -3). The joint lookup gives the same values.
+    double worst52 = 0, worst2 = 0;
     for (int k = 0; k <= 13000; ++k) {
         const double l = -3.0 + 13.0 * k / 13000 + (k % 7) * 1e-4;
         if (l > 10.0) continue;
-        worst = std::max(worst, std::abs(greenwood_tripp_F52(l) / greenwood_tripp_Fn(2.5, l) - 1.0));
+        worst52 = std::max(worst52, std::abs(greenwood_tripp_F52(l) / greenwood_tripp_Fn(2.5, l) - 1.0));
+        worst2 = std::max(worst2, std::abs(greenwood_tripp_F2(l) / greenwood_tripp_Fn(2.0, l) - 1.0));
+        const GreenwoodTrippIntegrals both = greenwood_tripp_F52_F2(l);
+        ASSERT_EQ(both.f52, greenwood_tripp_F52(l)) << l;
+        ASSERT_EQ(both.f2, greenwood_tripp_F2(l)) << l;
     }
-    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(worst52, 1e-12);
+    EXPECT_LT(worst2, 1e-12);
     for (double l : {-3.0, 10.0})
-        for (double e : {-1e-9, 1e-9})
+        for (double e : {-1e-9, 1e-9}) {
             EXPECT_NEAR(greenwood_tripp_F52(l + e) / greenwood_tripp_Fn(2.5, l + e), 1.0, 1e-12) << l + e;
+            EXPECT_NEAR(greenwood_tripp_F2(l + e) / greenwood_tripp_Fn(2.0, l + e), 1.0, 1e-12) << l + e;
+            EXPECT_EQ(greenwood_tripp_F52_F2(l + e).f2, greenwood_tripp_F2(l + e)) << l + e;
+        }
 }

@@ -111,6 +111,35 @@ TEST(LineContact, Eq19IsDowsonHigginsonTimes1276) {
     EXPECT_NEAR(mdh.evaluate(reference()).film_central_m / 9.438831215571726e-07, 1.0, 1e-9);
 }
 
+TEST(LineContact, FilmFormulasAsPrintedAtAnyLoadSpeedRadiusAndWidth) {
+    // The model evaluates each film formula as C U^a R^b (F/L)^c with the material constants gathered in
+    // C once (line_contact.cpp); here they are written out as printed: eq. 19 with the Hertz b and pbar,
+    // Dowson-Higginson and Dowson-Toyoda with U* = eta0 U / (E' R), G = alpha E', W* = F / (E' R L).
+    // Same formula, different rounding: tolerance 1e-12.
+    const Lubricant oil = table2_oil();
+    const double eta0 = oil.viscosity_Pa_s, alpha = oil.pressure_viscosity_per_Pa;
+    const double E = reduced_modulus(steel(), steel());
+    LineContactOptions dh, dt;
+    dh.film = FilmFormula::DowsonHigginsonMinimum;
+    dt.film = FilmFormula::DowsonToyodaCentral;
+    const LineContactModel m19 = model(), mdh = model(dh), mdt = model(dt);
+    for (double F : {20.0, 1000.0, 9000.0})
+        for (double U : {0.2, 5.0, 40.0})
+            for (double R : {1e-3, kR, 2e-2})
+                for (double L : {0.005, 0.03}) {
+                    const double b = std::sqrt(8 * F * R / (M_PI * L * E)), pbar = F / (2 * L * b);
+                    const double h19 = 2.5 * R * std::pow(U * eta0 * alpha / R, 0.7) * std::pow(alpha * E, 0.1) *
+                                       std::pow(alpha * pbar, -0.26);
+                    const double Us = eta0 * U / (E * R), G = alpha * E, W = F / (E * R * L);
+                    const double hdh = 2.65 * R * std::pow(Us, 0.7) * std::pow(G, 0.54) * std::pow(W, -0.13);
+                    const double hdt = 3.06 * R * std::pow(Us, 0.69) * std::pow(G, 0.56) * std::pow(W, -0.10);
+                    const LineContactInput in{F, L, R, U, 0.0};
+                    EXPECT_NEAR(m19.evaluate(in).film_central_m / h19, 1.0, 1e-12) << F << " " << U << " " << R << " " << L;
+                    EXPECT_NEAR(mdh.isothermal_film(F, L, R, U) / hdh, 1.0, 1e-12) << F << " " << U << " " << R << " " << L;
+                    EXPECT_NEAR(mdt.isothermal_film(F, L, R, U) / hdt, 1.0, 1e-12) << F << " " << U << " " << R << " " << L;
+                }
+}
+
 TEST(LineContact, Eq19WithinTenPercentOfDowsonToyodaCentralFilm) {
     // Dowson & Toyoda (1979) central line-contact film H_c = 3.06 U^0.69 G^0.56 W^-0.10 has slightly
     // different exponents: eq. 19 / Dowson-Toyoda measured 0.9977 at the reference case (hand: Dowson-

@@ -57,14 +57,8 @@ EvansJohnsonParameters EvansJohnsonParameters::from(const Lubricant& lub, const 
     return p;
 }
 
-EvansJohnsonResult evans_johnson_coefficient(const EvansJohnsonParameters& p, double mean_pressure_Pa,
-                                             double film_m, double reduced_radius_m,
-                                             double entrainment_speed_m_s, EvansJohnsonForm form) {
+EvansJohnson::EvansJohnson(const EvansJohnsonParameters& p, EvansJohnsonForm form) {
     const char* fn = "evans_johnson_coefficient";
-    require_positive(mean_pressure_Pa, fn, "argument 'mean_pressure_Pa'", "Pa");
-    require_positive(film_m, fn, "argument 'film_m'", "m");
-    require_positive(reduced_radius_m, fn, "argument 'reduced_radius_m'", "m");
-    require_positive(entrainment_speed_m_s, fn, "argument 'entrainment_speed_m_s'", "m/s");
     require_positive(p.eyring_stress_Pa, fn, "EvansJohnsonParameters.eyring_stress_Pa", "Pa");
     require_positive(p.oil_conductivity_W_mK, fn, "EvansJohnsonParameters.oil_conductivity_W_mK", "W/(m K)");
     require_positive(p.viscosity_Pa_s, fn, "EvansJohnsonParameters.viscosity_Pa_s", "Pa s");
@@ -72,25 +66,40 @@ EvansJohnsonResult evans_johnson_coefficient(const EvansJohnsonParameters& p, do
     require_positive(p.solid_thermal_inertia, fn, "EvansJohnsonParameters.solid_thermal_inertia", "W^2 s/(m^4 K^2)");
     if (form == EvansJohnsonForm::Consistent)
         require_positive(p.temperature_viscosity_per_K, fn, "EvansJohnsonParameters.temperature_viscosity_per_K", "1/K");
-
-    const double tau0 = p.eyring_stress_Pa;
-    const double pbar = mean_pressure_Pa;
-    const double R = reduced_radius_m;
-    const double h = film_m;
-
-    EvansJohnsonResult r;
-    // eq. 17
-    r.zeta = 4.0 / kPi * p.oil_conductivity_W_mK / (h / R) *
-             std::sqrt(pbar / (p.reduced_modulus_Pa * R * p.solid_thermal_inertia * entrainment_speed_m_s));
+    const double tau0 = p.eyring_stress_Pa, K = p.oil_conductivity_W_mK;
     const double beta = form == EvansJohnsonForm::Consistent ? p.temperature_viscosity_per_K : 1.0;
-    r.log_argument = 1.2 / (tau0 * h) *
-                     std::sqrt(2.0 * p.oil_conductivity_W_mK * p.viscosity_Pa_s / (beta * (1.0 + 9.6 * r.zeta)));
-    // eq. 16 (per unit load)
-    r.unclamped_coefficient =
-        0.87 * p.pressure_viscosity_per_Pa * tau0 + 1.74 * tau0 / pbar * std::log(r.log_argument);
+    zeta_factor_ = 4.0 / kPi * K / std::sqrt(p.reduced_modulus_Pa * p.solid_thermal_inertia);
+    log_factor_ = 1.2 / tau0 * std::sqrt(2.0 * K * p.viscosity_Pa_s / beta);
+    pressure_term_ = 0.87 * p.pressure_viscosity_per_Pa * tau0;
+    log_term_ = 1.74 * tau0;
+}
+
+EvansJohnsonResult EvansJohnson::coefficient(double mean_pressure_Pa, double film_m, double reduced_radius_m,
+                                             double entrainment_speed_m_s) const {
+    // One comparison each on the way through; the message only on failure.
+    auto check = [](double v, const char* name, const char* unit) {
+        if (!(std::isfinite(v) && v > 0.0)) require_positive(v, "evans_johnson_coefficient", name, unit);
+    };
+    check(mean_pressure_Pa, "argument 'mean_pressure_Pa'", "Pa");
+    check(film_m, "argument 'film_m'", "m");
+    check(reduced_radius_m, "argument 'reduced_radius_m'", "m");
+    check(entrainment_speed_m_s, "argument 'entrainment_speed_m_s'", "m/s");
+    const double pbar = mean_pressure_Pa, R = reduced_radius_m, h = film_m;
+    EvansJohnsonResult r;
+    // eq. 17: zeta = (4/pi) K (R/h) sqrt(pbar / (E' R K'rho'c' U))
+    r.zeta = zeta_factor_ * (R / h) * std::sqrt(pbar / (R * entrainment_speed_m_s));
+    // eq. 16's argument (1.2 / (tau0 h)) sqrt(2 K eta0 / (beta (1 + 9.6 zeta))) and the coefficient
+    r.log_argument = log_factor_ / (h * std::sqrt(1.0 + 9.6 * r.zeta));
+    r.unclamped_coefficient = pressure_term_ + log_term_ / pbar * std::log(r.log_argument);
     r.clamped = r.unclamped_coefficient < 0.0;
     r.coefficient = r.clamped ? 0.0 : r.unclamped_coefficient;
     return r;
+}
+
+EvansJohnsonResult evans_johnson_coefficient(const EvansJohnsonParameters& p, double mean_pressure_Pa,
+                                             double film_m, double reduced_radius_m,
+                                             double entrainment_speed_m_s, EvansJohnsonForm form) {
+    return EvansJohnson(p, form).coefficient(mean_pressure_Pa, film_m, reduced_radius_m, entrainment_speed_m_s);
 }
 
 }  // namespace tribodyn::tribology

@@ -84,37 +84,66 @@ double fn_quadrature(double n, double lambda) {
     return h * sum / std::sqrt(2.0 * kPi);
 }
 
-// F_5/2 on [kTableLo, kTableHi] from a table of g = ln F_5/2 and its first two derivatives (g' = F'/F,
-// g'' = F''/F - g'^2 with F' = -5/2 F_3/2, F'' = 15/4 F_1/2, all by the quadrature above), interpolated by
-// quintic Hermite polynomials: error <= h^6/46080 max|g^(6)|, below 1e-13 relative at h = 1/32 (the tests
-// compare it with the quadrature on a dense grid). Why: the line and point contacts evaluate F_5/2 at
-// every quadrature node and right-hand side, and the quadrature's 64 exponentials were ~45 % of the
-// planetary sweep's time (benchmarks/planetary/results.md); the table needs one.
+// F_n on [kTableLo, kTableHi] (n = 5/2 and 2) from tables of g = ln F_n and its first two derivatives
+// (g' = F'/F, g'' = F''/F - g'^2 with F' = -n F_(n-1), F'' = n (n-1) F_(n-2), all by the quadrature above),
+// interpolated by quintic Hermite polynomials: error <= h^6/46080 max|g^(6)|, below 1e-13 relative at
+// h = 1/32 (the tests compare them with the quadrature on a dense grid). Why: the line and point contacts
+// evaluate F_5/2 and F_2 at every quadrature node and right-hand side; the quadrature's 64 exponentials
+// were ~45 % of the planetary sweep's time, F_2's closed form (erfc and exp, the quadrature beyond
+// lambda = 3) another ~9 % (benchmarks/planetary/results.md); a table needs one exponential.
 constexpr double kTableLo = -3.0, kTableHi = 10.0, kTableStep = 1.0 / 32;
 
-struct F52Table {
+struct FnTable {
     std::vector<double> g, g1, g2;  // ln F and its derivatives times h, h^2 (per interval unit)
-    F52Table() {
-        const int n = static_cast<int>(std::lround((kTableHi - kTableLo) / kTableStep)) + 1;
-        for (int i = 0; i < n; ++i) {
+    explicit FnTable(double n) {
+        const int count = static_cast<int>(std::lround((kTableHi - kTableLo) / kTableStep)) + 1;
+        for (int i = 0; i < count; ++i) {
             const double l = kTableLo + i * kTableStep;
-            const double f = fn_quadrature(2.5, l), d1 = -2.5 * fn_quadrature(1.5, l) / f;
-            const double d2 = 3.75 * fn_quadrature(0.5, l) / f - d1 * d1;
+            const double f = fn_quadrature(n, l), d1 = -n * fn_quadrature(n - 1, l) / f;
+            const double d2 = n * (n - 1) * fn_quadrature(n - 2, l) / f - d1 * d1;
             g.push_back(std::log(f));
             g1.push_back(d1 * kTableStep);
             g2.push_back(d2 * kTableStep * kTableStep);
         }
     }
-    double operator()(double lambda) const {
+};
+
+// The quintic Hermite basis at one lambda of the table range, shared by the F_5/2 and F_2 tables.
+struct HermiteBasis {
+    size_t i;
+    double h0, h1, h2, h3, h4, h5;
+    explicit HermiteBasis(double lambda, size_t size) {
         const double x = (lambda - kTableLo) / kTableStep;
-        const size_t i = std::min(static_cast<size_t>(x), g.size() - 2);
+        i = std::min(static_cast<size_t>(x), size - 2);
         const double t = x - static_cast<double>(i), t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
-        const double h0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, h5 = 1 - h0;
-        const double h1 = t - 6 * t3 + 8 * t4 - 3 * t5, h4 = -4 * t3 + 7 * t4 - 3 * t5;
-        const double h2 = 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), h3 = 0.5 * (t3 - 2 * t4 + t5);
-        return std::exp(h0 * g[i] + h1 * g1[i] + h2 * g2[i] + h3 * g2[i + 1] + h4 * g1[i + 1] + h5 * g[i + 1]);
+        h0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, h5 = 1 - h0;
+        h1 = t - 6 * t3 + 8 * t4 - 3 * t5, h4 = -4 * t3 + 7 * t4 - 3 * t5;
+        h2 = 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), h3 = 0.5 * (t3 - 2 * t4 + t5);
+    }
+    double operator()(const FnTable& f) const {
+        return std::exp(h0 * f.g[i] + h1 * f.g1[i] + h2 * f.g2[i] + h3 * f.g2[i + 1] + h4 * f.g1[i + 1] +
+                        h5 * f.g[i + 1]);
     }
 };
+
+const FnTable& f52_table() {
+    static const FnTable t(2.5);
+    return t;
+}
+const FnTable& f2_table() {
+    static const FnTable t(2.0);
+    return t;
+}
+bool in_table(double lambda) { return lambda >= kTableLo && lambda <= kTableHi; }
+
+// F_2 outside the table: closed form below it, quadrature above (no cancellation there).
+double f2_untabulated(double lambda) {
+    if (lambda <= 3.0) {
+        const double tail = 0.5 * std::erfc(lambda / std::sqrt(2.0));
+        return (1.0 + lambda * lambda) * tail - lambda * normal_pdf(lambda);
+    }
+    return fn_quadrature(2.0, lambda);
+}
 
 void require_lambda(double lambda, const char* fn) {
     if (!std::isfinite(lambda)) {
@@ -138,68 +167,105 @@ double greenwood_tripp_Fn(double n, double lambda) {
 
 double greenwood_tripp_F2(double lambda) {
     require_lambda(lambda, "greenwood_tripp_F2");
-    // Closed form; beyond lambda = 3 its two terms cancel to ~1/lambda^4 of their size, so switch to the
-    // (positive by construction) quadrature. Both agree to ~1e-13 at the switch (tested).
-    if (lambda <= 3.0) {
-        const double tail = 0.5 * std::erfc(lambda / std::sqrt(2.0));
-        return (1.0 + lambda * lambda) * tail - lambda * normal_pdf(lambda);
-    }
-    return fn_quadrature(2.0, lambda);
+    if (!in_table(lambda)) return f2_untabulated(lambda);
+    const FnTable& t = f2_table();
+    return HermiteBasis(lambda, t.g.size())(t);
 }
 
 double greenwood_tripp_F52(double lambda) {
     require_lambda(lambda, "greenwood_tripp_F52");
-    if (lambda < kTableLo || lambda > kTableHi) return fn_quadrature(2.5, lambda);
-    static const F52Table table;
-    return table(lambda);
+    if (!in_table(lambda)) return fn_quadrature(2.5, lambda);
+    const FnTable& t = f52_table();
+    return HermiteBasis(lambda, t.g.size())(t);
+}
+
+GreenwoodTrippIntegrals greenwood_tripp_F52_F2(double lambda) {
+    require_lambda(lambda, "greenwood_tripp_F52_F2");
+    if (!in_table(lambda)) return {fn_quadrature(2.5, lambda), f2_untabulated(lambda)};
+    const FnTable &t52 = f52_table(), &t2 = f2_table();
+    const HermiteBasis basis(lambda, t52.g.size());
+    return {basis(t52), basis(t2)};
 }
 
 namespace {
-void require_common(const Roughness& r, double apparent_area_m2, double lambda, const char* fn) {
-    auto fail = [&](const char* name, double v, const char* expected) {
-        std::ostringstream os;
-        os << fn << ": " << name << " = " << v << " " << expected;
-        throw InputError(os.str());
-    };
-    if (!(std::isfinite(apparent_area_m2) && apparent_area_m2 >= 0.0))
-        fail("argument 'apparent_area_m2'", apparent_area_m2, "must be finite and >= 0 [m^2]");
-    if (!(std::isfinite(r.roughness_parameter) && r.roughness_parameter > 0.0))
-        fail("Roughness.roughness_parameter (xi*beta*sigma)", r.roughness_parameter, "must be > 0 (0.03-0.07 for steel)");
-    if (!(std::isfinite(r.sigma_over_beta) && r.sigma_over_beta > 0.0))
-        fail("Roughness.sigma_over_beta", r.sigma_over_beta, "must be > 0 (1e-4 - 1e-2)");
-    require_lambda(lambda, fn);
+[[noreturn]] void fail(const char* fn, const char* name, double v, const char* expected) {
+    std::ostringstream os;
+    os << fn << ": " << name << " = " << v << " " << expected;
+    throw InputError(os.str());
 }
+void require_area(double apparent_area_m2, const char* fn) {
+    if (!(std::isfinite(apparent_area_m2) && apparent_area_m2 >= 0.0))
+        fail(fn, "argument 'apparent_area_m2'", apparent_area_m2, "must be finite and >= 0 [m^2]");
+}
+void require_roughness(const Roughness& r, const char* fn) {
+    if (!(std::isfinite(r.roughness_parameter) && r.roughness_parameter > 0.0))
+        fail(fn, "Roughness.roughness_parameter (xi*beta*sigma)", r.roughness_parameter, "must be > 0 (0.03-0.07 for steel)");
+    if (!(std::isfinite(r.sigma_over_beta) && r.sigma_over_beta > 0.0))
+        fail(fn, "Roughness.sigma_over_beta", r.sigma_over_beta, "must be > 0 (1e-4 - 1e-2)");
+}
+void require_modulus(double reduced_modulus_Pa, const char* fn) {
+    if (!(std::isfinite(reduced_modulus_Pa) && reduced_modulus_Pa > 0.0))
+        fail(fn, "argument 'reduced_modulus_Pa'", reduced_modulus_Pa, "must be > 0 [Pa]");
+}
+// The constant factors of eqs. 10 (times E') and 12.
+double load_factor(const Roughness& r, double reduced_modulus_Pa) {
+    return 16.0 * std::sqrt(2.0) / 15.0 * kPi * r.roughness_parameter * r.roughness_parameter *
+           std::sqrt(r.sigma_over_beta) * reduced_modulus_Pa;
+}
+double area_factor(const Roughness& r) { return kPi * kPi * r.roughness_parameter * r.roughness_parameter; }
 }  // namespace
 
 double asperity_load(const Roughness& r, double reduced_modulus_Pa, double apparent_area_m2, double lambda,
                      double lambda_cutoff) {
-    require_common(r, apparent_area_m2, lambda, "asperity_load");
-    if (!(std::isfinite(reduced_modulus_Pa) && reduced_modulus_Pa > 0.0)) {
-        std::ostringstream os;
-        os << "asperity_load: argument 'reduced_modulus_Pa' = " << reduced_modulus_Pa << " must be > 0 [Pa]";
-        throw InputError(os.str());
-    }
+    const char* fn = "asperity_load";
+    require_area(apparent_area_m2, fn);
+    require_roughness(r, fn);
+    require_lambda(lambda, fn);
+    require_modulus(reduced_modulus_Pa, fn);
     if (lambda > lambda_cutoff) return 0.0;
-    const double k = 16.0 * std::sqrt(2.0) / 15.0 * kPi * r.roughness_parameter * r.roughness_parameter *
-                     std::sqrt(r.sigma_over_beta);
-    return k * reduced_modulus_Pa * apparent_area_m2 * greenwood_tripp_F52(lambda);
+    return load_factor(r, reduced_modulus_Pa) * apparent_area_m2 * greenwood_tripp_F52(lambda);
 }
 
 double asperity_area(const Roughness& r, double apparent_area_m2, double lambda, double lambda_cutoff) {
-    require_common(r, apparent_area_m2, lambda, "asperity_area");
+    const char* fn = "asperity_area";
+    require_area(apparent_area_m2, fn);
+    require_roughness(r, fn);
+    require_lambda(lambda, fn);
     if (lambda > lambda_cutoff) return 0.0;
-    return kPi * kPi * r.roughness_parameter * r.roughness_parameter * apparent_area_m2 * greenwood_tripp_F2(lambda);
+    return area_factor(r) * apparent_area_m2 * greenwood_tripp_F2(lambda);
+}
+
+GreenwoodTripp::GreenwoodTripp(const Roughness& r, const Lubricant& lub, double reduced_modulus_Pa,
+                               double lambda_cutoff)
+    : tau0_(lub.eyring_stress_Pa), epsilon_(lub.pressure_shear_coefficient), cutoff_(lambda_cutoff) {
+    const char* fn = "GreenwoodTripp";
+    require_roughness(r, fn);
+    require_modulus(reduced_modulus_Pa, fn);
+    if (std::isnan(lambda_cutoff)) fail(fn, "lambda_cutoff", lambda_cutoff, "must not be NaN (+inf for no cutoff)");
+    load_ = load_factor(r, reduced_modulus_Pa);
+    area_ = area_factor(r);
+}
+
+AsperityContact GreenwoodTripp::contact(double apparent_area_m2, double lambda) const {
+    // The checks' failing branches are out of line: a comparison each on the way through.
+    if (!(std::isfinite(apparent_area_m2) && apparent_area_m2 >= 0.0)) require_area(apparent_area_m2, "GreenwoodTripp::contact");
+    if (!std::isfinite(lambda)) require_lambda(lambda, "GreenwoodTripp::contact");
+    AsperityContact c;
+    if (!(lambda > cutoff_)) {
+        const GreenwoodTrippIntegrals f = greenwood_tripp_F52_F2(lambda);
+        c.load_N = load_ * apparent_area_m2 * f.f52;
+        c.area_m2 = area_ * apparent_area_m2 * f.f2;
+    }
+    c.pressure_Pa = c.area_m2 > 0.0 ? c.load_N / c.area_m2 : 0.0;
+    c.limiting_shear_Pa = tau0_ + epsilon_ * c.pressure_Pa;
+    c.friction_N = tau0_ * c.area_m2 + epsilon_ * c.load_N;
+    return c;
 }
 
 AsperityContact greenwood_tripp_contact(const Roughness& r, const Lubricant& lub, double reduced_modulus_Pa,
                                         double apparent_area_m2, double lambda, double lambda_cutoff) {
-    AsperityContact c;
-    c.load_N = asperity_load(r, reduced_modulus_Pa, apparent_area_m2, lambda, lambda_cutoff);
-    c.area_m2 = asperity_area(r, apparent_area_m2, lambda, lambda_cutoff);
-    c.pressure_Pa = c.area_m2 > 0.0 ? c.load_N / c.area_m2 : 0.0;
-    c.limiting_shear_Pa = lub.eyring_stress_Pa + lub.pressure_shear_coefficient * c.pressure_Pa;
-    c.friction_N = lub.eyring_stress_Pa * c.area_m2 + lub.pressure_shear_coefficient * c.load_N;
-    return c;
+    require_area(apparent_area_m2, "greenwood_tripp_contact");
+    return GreenwoodTripp(r, lub, reduced_modulus_Pa, lambda_cutoff).contact(apparent_area_m2, lambda);
 }
 
 }  // namespace tribodyn::tribology

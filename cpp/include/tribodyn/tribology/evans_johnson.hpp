@@ -57,6 +57,24 @@ struct EvansJohnsonResult {
     bool clamped = false;                ///< unclamped_coefficient < 0 and was set to 0
 };
 
+/// The regression with its parameters validated once and their constant groups computed once, for the
+/// contact models that evaluate it at every right-hand side and quadrature node. coefficient() gives the
+/// values of evans_johnson_coefficient.
+class EvansJohnson {
+public:
+    /// InputError names a parameter that is not finite and > 0.
+    explicit EvansJohnson(const EvansJohnsonParameters& p, EvansJohnsonForm form = EvansJohnsonForm::Consistent);
+    /// mu_v for one contact; every argument must be finite and > 0 (InputError names the argument).
+    EvansJohnsonResult coefficient(double mean_pressure_Pa, double film_m, double reduced_radius_m,
+                                   double entrainment_speed_m_s) const;
+
+private:
+    double zeta_factor_ = 0.0;    // (4/pi) K / sqrt(E' K'rho'c')
+    double log_factor_ = 0.0;     // (1.2 / tau0) sqrt(2 K eta0 / beta) [m]
+    double pressure_term_ = 0.0;  // 0.87 alpha tau0
+    double log_term_ = 0.0;       // 1.74 tau0 [Pa]
+};
+
 /// mu_v for one contact; every argument must be finite and > 0 (InputError names the argument).
 EvansJohnsonResult evans_johnson_coefficient(const EvansJohnsonParameters& p, double mean_pressure_Pa,
                                              double film_m, double reduced_radius_m,

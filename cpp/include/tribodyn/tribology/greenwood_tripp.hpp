@@ -23,12 +23,19 @@
 
 namespace tribodyn::tribology {
 
-/// Exact F_2(lambda) (closed form for lambda <= 3, quadrature beyond to avoid cancellation).
+/// F_2(lambda): for -3 <= lambda <= 10 from a quintic Hermite table of ln F_2 built once by the quadrature
+/// (1e-13 relative, one exponential), elsewhere the closed form (lambda < -3) or the quadrature
+/// (lambda > 10, where the closed form's two terms cancel).
 double greenwood_tripp_F2(double lambda);
 /// F_5/2(lambda): 0.616634, 0.0805623, 0.00542371 at lambda = 0, 1, 2. For -3 <= lambda <= 10 from a
 /// quintic Hermite table of ln F_5/2 built once by the quadrature (1e-13 relative, ~20x cheaper), by
 /// the quadrature elsewhere; greenwood_tripp_Fn(2.5, lambda) is always the quadrature.
 double greenwood_tripp_F52(double lambda);
+struct GreenwoodTrippIntegrals {
+    double f52 = 0.0, f2 = 0.0;
+};
+/// F_5/2 and F_2 together (one table position for both): the values of the two functions above.
+GreenwoodTrippIntegrals greenwood_tripp_F52_F2(double lambda);
 /// General F_n(lambda) for n >= 0 by quadrature (throws InputError for n < 0 or non-finite input).
 double greenwood_tripp_Fn(double n, double lambda);
 
@@ -57,5 +64,21 @@ double asperity_area(const Roughness& r, double apparent_area_m2, double lambda,
 AsperityContact greenwood_tripp_contact(const Roughness& r, const Lubricant& lub, double reduced_modulus_Pa,
                                         double apparent_area_m2, double lambda,
                                         double lambda_cutoff = std::numeric_limits<double>::infinity());
+
+/// greenwood_tripp_contact with the roughness, the modulus and the cutoff validated once and the constant
+/// factors of eqs. 10 and 12 computed once: for the contact models, which evaluate it at every
+/// right-hand side and quadrature node. contact() gives the same values as greenwood_tripp_contact.
+class GreenwoodTripp {
+public:
+    /// InputError names the roughness field or argument that is out of range.
+    GreenwoodTripp(const Roughness& r, const Lubricant& lub, double reduced_modulus_Pa,
+                   double lambda_cutoff = std::numeric_limits<double>::infinity());
+    /// InputError for a negative or non-finite area or a non-finite lambda.
+    AsperityContact contact(double apparent_area_m2, double lambda) const;
+
+private:
+    double load_ = 0.0, area_ = 0.0;  // W_a / (A F_5/2) [Pa] and A_a / (A F_2) [-]
+    double tau0_, epsilon_, cutoff_;
+};
 
 }  // namespace tribodyn::tribology

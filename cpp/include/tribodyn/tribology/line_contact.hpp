@@ -107,6 +107,11 @@ struct LineContactOptions {
     double slip_smoothing_speed_m_s = 0.0;
 };
 
+/// h0 = C U^a R^b (F/L)^c [m]: the film formulas above with their material constants gathered in C.
+struct FilmPowerLaw {
+    double C = 0.0, a = 0.0, b = 0.0, c = 0.0;
+};
+
 class LineContactModel {
 public:
     /// Validates the materials (InputError names the field, the value and the expectation).
@@ -126,11 +131,16 @@ public:
                            double entrainment_speed_m_s) const;
 
 private:
+    /// The film formula without the argument checks (evaluate checks its inputs once).
+    double film(double load_N, double face_width_m, double reduced_radius_m, double entrainment_speed_m_s) const;
+
     Lubricant lub_;
     Roughness rough_;
     LineContactOptions opt_;
-    EvansJohnsonParameters ej_;
+    EvansJohnson ej_;
     double E_;
+    GreenwoodTripp gt_;
+    FilmPowerLaw film_;
 };
 
 /// Hertz half-width b = sqrt(8 F R / (pi L E')) [m] (E' with the factor 2).
