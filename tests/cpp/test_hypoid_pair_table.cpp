@@ -120,11 +120,17 @@ TEST(HypoidPairTable, LightTruckSharesStayAPartitionOfUnityAndEnterSmoothly) {
     const std::string path = std::string(TRIBODYN_SOURCE_DIR) + "/cases/data/hypoid_mesh_light_truck.toml";
     const MeshData cubic = MeshData::from_file(path);
     const MeshData linear = MeshData::from_file(path, PairInterpolation::Linear);
-    double worst_sum = 0, worst_raw = 0, linear_vs_cubic = 0;
+    double worst_sum = 0, worst_raw = 0, linear_vs_cubic = 0, pairs_vs_pair = 0;
+    std::vector<tribodyn::hypoid::PairState> all(cubic.max_pairs());
     for (int k = 0; k < 2000; ++k) {
         const double s = (k + 0.5) / 2000;
         double sum = 0, raw = 0;
+        cubic.pairs(s, all.data());  // all pairs at once: the same states as pair() one by one
         for (int j = 0; j < cubic.max_pairs(); ++j) {
+            const tribodyn::hypoid::PairState p = cubic.pair(s, j);
+            pairs_vs_pair = std::max({pairs_vs_pair, std::abs(all[j].load_share - p.load_share),
+                                      std::abs(all[j].radius_x_m - p.radius_x_m) / p.radius_x_m,
+                                      (all[j].sliding_direction - p.sliding_direction).norm()});
             sum += cubic.pair(s, j).load_share;
             raw += cubic.pair_table().at(0, s + j);
             linear_vs_cubic = std::max(linear_vs_cubic, std::abs(cubic.pair(s, j).load_share - linear.pair(s, j).load_share));
@@ -133,6 +139,7 @@ TEST(HypoidPairTable, LightTruckSharesStayAPartitionOfUnityAndEnterSmoothly) {
         worst_raw = std::max(worst_raw, std::abs(raw - 1.0));
     }
     EXPECT_LT(worst_sum, 1e-14);
+    EXPECT_LT(pairs_vs_pair, 1e-15);           // rounding of the engagement only
     EXPECT_GT(worst_raw, 1e-8);                // there is something to correct ...
     EXPECT_LT(worst_raw, 1e-3);                // ... within the loader's tolerance
     EXPECT_LT(worst_raw, linear_vs_cubic);     // and below the difference the interpolation choice makes

@@ -11,7 +11,7 @@ namespace tribodyn::hypoid {
 PointContactModel::PointContactModel(tribology::Lubricant lub, tribology::Solid a, tribology::Solid b,
                                      tribology::Roughness r, bool inlet_thermal_reduction)
     : lub_(lub), rough_(r), ej_(tribology::EvansJohnsonParameters::from(lub, a, b)),
-      E_(tribology::reduced_modulus(a, b)), thermal_(inlet_thermal_reduction) {
+      E_(tribology::reduced_modulus(a, b)), gt_(r, lub, E_), thermal_(inlet_thermal_reduction) {
     require(r.sigma_m > 0, "point contact: roughness sigma expected > 0 m");
     const int n = 512;
     step_ = std::log(1e4) / (n - 1);
@@ -54,12 +54,10 @@ PointContactResult PointContactModel::evaluate(const PointContactInput& in) cons
     const double c = std::cos(th), s = std::sin(th);
     const double Re = 1.0 / (c * c / in.radius_x_m + s * s / in.radius_y_m);
     if (u > 0) {
-        r.film_central_m = tribology::chittenden_central_film_m(F, u, lub_.viscosity_Pa_s,
-                                                                lub_.pressure_viscosity_per_Pa, E_, in.radius_x_m,
-                                                                in.radius_y_m, th);
-        r.film_minimum_m = tribology::chittenden_minimum_film_m(F, u, lub_.viscosity_Pa_s,
-                                                                lub_.pressure_viscosity_per_Pa, E_, in.radius_x_m,
-                                                                in.radius_y_m, th);
+        const auto films = tribology::chittenden_films_m(F, u, lub_.viscosity_Pa_s, lub_.pressure_viscosity_per_Pa, E_,
+                                                         in.radius_x_m, in.radius_y_m, th);
+        r.film_central_m = films.central_m;
+        r.film_minimum_m = films.minimum_m;
         if (thermal_) {
             r.thermal_reduction = tribology::gupta_thermal_reduction(
                 lub_.temperature_viscosity_per_K, lub_.viscosity_Pa_s, u, lub_.conductivity_W_mK,
@@ -69,12 +67,12 @@ PointContactResult PointContactModel::evaluate(const PointContactInput& in) cons
         }
     }
     r.lambda = r.film_central_m / rough_.sigma_m;
-    const auto ac = tribology::greenwood_tripp_contact(rough_, lub_, E_, r.area_m2, r.lambda);
+    const auto ac = gt_.contact(r.area_m2, r.lambda);
     r.asperity_load_N = ac.load_N;
     r.boundary_friction_N = ac.friction_N;
     const double Wh = std::max(F - ac.load_N, 0.0);
     if (u > 0 && Wh > 0) {
-        const auto ej = tribology::evans_johnson_coefficient(ej_, r.mean_pressure_Pa, r.film_central_m, Re, u);
+        const auto ej = ej_.coefficient(r.mean_pressure_Pa, r.film_central_m, Re, u);
         r.viscous_clamped = ej.clamped;
         r.viscous_friction_N = ej.coefficient * Wh;
     }

@@ -33,9 +33,11 @@ std::vector<PairContact> evaluate_pairs(const HypoidMesh& mesh, const PointConta
     const MeshData& data = mesh.data();
     const double wp = motion.speed(t) + v[d[0]], wg = motion.speed(t) / data.ratio() + v[d[4]];
     std::vector<PairContact> out(data.max_pairs());
+    std::vector<PairState> pairs(data.max_pairs());
+    data.pairs(s.phase, pairs.data());
     for (int j = 0; j < data.max_pairs(); ++j) {
         PairContact& c = out[j];
-        c.pair = data.pair(s.phase, j);
+        c.pair = pairs[j];
         c.load_N = c.pair.load_share * std::max(s.force_N, 0.0);
         if (c.load_N <= 0) continue;
         c.sliding_speed_m_s = kinematic_sliding_speed(c.pair, d, v, wp, wg);

@@ -307,20 +307,15 @@ MeshPoint MeshData::at(double s) const {
     return p;
 }
 
-PairState MeshData::pair(double s, int j) const {
+namespace {
+// Pair state at engagement u from the table's columns (the cursor located at u), load share as tabulated.
+PairState pair_at(const PairTable& table, double u) {
     PairState p;
-    p.engagement = (s - std::floor(s)) + j;
-    const PairTable::Cursor c = table_.locate(p.engagement);  // one search for all columns
+    p.engagement = u;
+    const PairTable::Cursor c = table.locate(u);  // one search for all columns
     if (!c.inside) return p;
-    auto at = [&](int column) { return table_.value(c, column); };
+    auto at = [&](int column) { return table.value(c, column); };
     p.load_share = at(0);
-    if (table_.kind() == PairInterpolation::MonotoneCubic && p.load_share > 0) {
-        // Interpolated shares of the pairs in contact sum to 1 at the nodes only (a linear interpolation
-        // keeps the sum between them, a cubic does not): divide by the sum, so the load is partitioned.
-        double sum = 0.0;
-        for (int k = 0; k < max_pairs(); ++k) sum += table_.at(0, p.engagement - j + k);
-        p.load_share /= sum;
-    }
     p.radius_x_m = at(1);
     p.radius_y_m = at(2);
     p.entrainment_angle_rad = at(3);
@@ -331,6 +326,31 @@ PairState MeshData::pair(double s, int j) const {
     const Eigen::Vector3d t(at(8), at(9), at(10));
     if (p.load_share > 0) p.sliding_direction = t.normalized();  // interpolated: renormalised
     return p;
+}
+}  // namespace
+
+PairState MeshData::pair(double s, int j) const {
+    PairState p = pair_at(table_, (s - std::floor(s)) + j);
+    if (table_.kind() == PairInterpolation::MonotoneCubic && p.load_share > 0) {
+        // Interpolated shares of the pairs in contact sum to 1 at the nodes only (a linear interpolation
+        // keeps the sum between them, a cubic does not): divide by the sum, so the load is partitioned.
+        double sum = 0.0;
+        for (int k = 0; k < max_pairs(); ++k) sum += table_.at(0, p.engagement - j + k);
+        p.load_share /= sum;
+    }
+    return p;
+}
+
+void MeshData::pairs(double s, PairState* out) const {
+    const double f = s - std::floor(s);
+    double sum = 0.0;
+    for (int j = 0; j < max_pairs(); ++j) {
+        out[j] = pair_at(table_, f + j);
+        sum += out[j].load_share;  // the same sum as pair()'s: the tabulated shares at f + k
+    }
+    if (table_.kind() == PairInterpolation::MonotoneCubic)
+        for (int j = 0; j < max_pairs(); ++j)
+            if (out[j].load_share > 0) out[j].load_share /= sum;
 }
 
 MeshData MeshData::from_string(const std::string& text, const std::string& source_name,

@@ -214,34 +214,34 @@ double nijenbanning_central_film_m(double load_N, double sum_speed_m_s, double v
     return H * radius_x_m * std::sqrt(g.speed_parameter_sum);
 }
 
-namespace {
-/// Chittenden et al. (1985) form: h = R_e C U^0.68 G^0.49 W^-0.073 [1 - exp(-c (R_s/R_e)^(2/3))].
-double chittenden_film(double load_N, double mean_speed_m_s, double viscosity_Pa_s, double alpha_per_Pa,
-                       double modulus_Pa, double radius_x_m, double radius_y_m, double theta_rad,
-                       double coefficient, double side_coefficient) {
-    check_film_inputs(load_N, mean_speed_m_s, viscosity_Pa_s, alpha_per_Pa, modulus_Pa, radius_x_m);
+ChittendenFilms chittenden_films_m(double load_N, double mean_speed_m_s, double viscosity_Pa_s,
+                                   double pressure_viscosity_per_Pa, double reduced_modulus_Pa, double radius_x_m,
+                                   double radius_y_m, double entrainment_angle_rad) {
+    // Chittenden et al. (1985): h = R_e C U^0.68 G^0.49 W^-0.073 [1 - exp(-c (R_s/R_e)^(2/3))] with
+    // C, c = 4.31, 1.23 (central) and 3.68, 0.67 (minimum).
+    check_film_inputs(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa, reduced_modulus_Pa,
+                      radius_x_m);
     require_positive(radius_y_m, "radius_y_m");
     double re = 0, rs = 0;
-    entrainment_radii(radius_x_m, radius_y_m, theta_rad, re, rs);
-    return re * coefficient *
-           power_group(load_N, mean_speed_m_s, viscosity_Pa_s, alpha_per_Pa, modulus_Pa, re, 0.68, 0.49,
-                       -0.073) *
-           (1.0 - std::exp(-side_coefficient * std::pow(rs / re, 2.0 / 3.0)));
+    entrainment_radii(radius_x_m, radius_y_m, entrainment_angle_rad, re, rs);
+    const double h = re * power_group(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa,
+                                      reduced_modulus_Pa, re, 0.68, 0.49, -0.073);
+    const double side = std::pow(rs / re, 2.0 / 3.0);
+    return {4.31 * h * (1.0 - std::exp(-1.23 * side)), 3.68 * h * (1.0 - std::exp(-0.67 * side))};
 }
-}  // namespace
 
 double chittenden_central_film_m(double load_N, double mean_speed_m_s, double viscosity_Pa_s,
                                  double pressure_viscosity_per_Pa, double reduced_modulus_Pa,
                                  double radius_x_m, double radius_y_m, double entrainment_angle_rad) {
-    return chittenden_film(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa,
-                           reduced_modulus_Pa, radius_x_m, radius_y_m, entrainment_angle_rad, 4.31, 1.23);
+    return chittenden_films_m(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa, reduced_modulus_Pa,
+                              radius_x_m, radius_y_m, entrainment_angle_rad).central_m;
 }
 
 double chittenden_minimum_film_m(double load_N, double mean_speed_m_s, double viscosity_Pa_s,
                                  double pressure_viscosity_per_Pa, double reduced_modulus_Pa,
                                  double radius_x_m, double radius_y_m, double entrainment_angle_rad) {
-    return chittenden_film(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa,
-                           reduced_modulus_Pa, radius_x_m, radius_y_m, entrainment_angle_rad, 3.68, 0.67);
+    return chittenden_films_m(load_N, mean_speed_m_s, viscosity_Pa_s, pressure_viscosity_per_Pa, reduced_modulus_Pa,
+                              radius_x_m, radius_y_m, entrainment_angle_rad).minimum_m;
 }
 
 double thermal_loading(double temperature_viscosity_per_K, double viscosity_Pa_s, double mean_speed_m_s,

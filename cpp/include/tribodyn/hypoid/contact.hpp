@@ -54,8 +54,9 @@ public:
 private:
     tribology::Lubricant lub_;
     tribology::Roughness rough_;
-    tribology::EvansJohnsonParameters ej_;
+    tribology::EvansJohnson ej_;
     double E_;
+    tribology::GreenwoodTripp gt_;
     bool thermal_;
     std::vector<double> ln_a1_, ln_b1_;  ///< unit semi-axes at ln(ratio) = i * step
     double step_ = 0;

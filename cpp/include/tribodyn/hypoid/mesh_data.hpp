@@ -67,6 +67,9 @@ public:
     MeshPoint at(double s) const;
     /// Pair j at mesh phase s (u = frac(s) + j); load_share 0 when out of contact.
     PairState pair(double s, int j) const;
+    /// All max_pairs() pairs at mesh phase s into out[0 .. max_pairs() - 1]: pair(s, j) for every j, with
+    /// one table search per pair (pair() repeats the searches of the others for the cubic shares' sum).
+    void pairs(double s, PairState* out) const;
 
     const FourierSeries& stiffness() const { return k_; }
     const FourierSeries& static_error() const { return e_; }

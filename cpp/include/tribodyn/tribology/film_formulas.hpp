@@ -75,6 +75,16 @@ double chittenden_minimum_film_m(double load_N, double mean_speed_m_s, double vi
                                  double pressure_viscosity_per_Pa, double reduced_modulus_Pa,
                                  double radius_x_m, double radius_y_m, double entrainment_angle_rad);
 
+struct ChittendenFilms {
+    double central_m = 0.0, minimum_m = 0.0;
+};
+/// Both Chittenden films at once: they share R_e, R_s, the power group U^0.68 G^0.49 W^-0.073 and
+/// (R_s/R_e)^(2/3) (for the contact models that need both at every right-hand side). The values of the
+/// two functions above.
+ChittendenFilms chittenden_films_m(double load_N, double mean_speed_m_s, double viscosity_Pa_s,
+                                   double pressure_viscosity_per_Pa, double reduced_modulus_Pa, double radius_x_m,
+                                   double radius_y_m, double entrainment_angle_rad);
+
 /// Thermal loading L* = beta eta0 u_m^2 / k_f (dimensionless).
 double thermal_loading(double temperature_viscosity_per_K, double viscosity_Pa_s, double mean_speed_m_s,
                        double oil_conductivity_W_mK);
