@@ -52,9 +52,12 @@ def main() -> None:
         row = {"case": name}
         if a.full:
             c = _core.load_hypoid_case(str(ROOT / "cases" / f"{name}.toml"))
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             r = _core.run_hypoid_case(c)
             row["full_s"] = time.perf_counter() - t0
+            # CPU time of the (single-threaded) run: on a shared machine the wall time measures the load,
+            # the CPU time what the run would take on an idle core.
+            row["full_cpu_s"] = time.process_time() - c0
             row["full_duration"] = c.duration
             row["full_steps"] = int(r["integrator_steps"])
             row["full_rhs"] = int(r["rhs_evaluations"])
@@ -83,10 +86,10 @@ def main() -> None:
         f"load average {load_start:.2f} at start, {os.getloadavg()[0]:.2f} at end. rtol 1e-6, atol 1e-12 m / 1e-9 m/s per length scale.",
         f"SciPy window: {a.window} s from the study's static start (friction feedback on). "
         "CVODE time includes building the model and the per-sample tribology output.", "",
-        "| case | CVODE full transient [s] | CVODE window [s] | BDF window [s] | LSODA window [s] | BDF / CVODE | LSODA / CVODE | DTE diff BDF, LSODA [µm] |",
+        "| case | CVODE full transient: wall, CPU [s] | CVODE window [s] | BDF window [s] | LSODA window [s] | BDF / CVODE | LSODA / CVODE | DTE diff BDF, LSODA [µm] |",
         "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        full = (f"{r['full_s']:.1f} ({r['full_duration']} s, {r['full_steps']} steps, {r['full_rhs']} rhs, "
+        full = (f"{r['full_s']:.1f}, CPU {r['full_cpu_s']:.2f} ({r['full_duration']} s, {r['full_steps']} steps, {r['full_rhs']} rhs, "
                 f"{r['full_restarts']} restarts)"
             if "full_s" in r else "-")
         lines.append(f"| {r['case']} | {full} | {r['cvode_s']:.2f} | {r['BDF_s']:.2f} | {r['LSODA_s']:.2f} | "
