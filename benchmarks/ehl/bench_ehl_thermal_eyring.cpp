@@ -8,22 +8,13 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "tribodyn/ehl/point_contact.hpp"
+#include "thermal_eyring_case.hpp"
 
 using namespace tribodyn::ehl;
 
 int main(int argc, char** argv) {
     const int repeats = argc > 1 ? std::atoi(argv[1]) : 1;
-    PointContactInput in;
-    in.load_N = 100.0;
-    in.radius_x_m = in.radius_y_m = 0.01;
-    in.reduced_modulus_Pa = 2.2e11;
-    in.speed_1_m_s = 5.0 * 1.25;
-    in.speed_2_m_s = 5.0 * 0.75;
-    in.fluid.viscosity_Pa_s = 0.04;
-    in.fluid.pressure_viscosity_per_Pa = 2e-8;
-    in.thermal = in.non_newtonian = true;
-    in.points_across_film = 7;
+    const PointContactInput in = thermal_eyring_case();
     GridOptions g;
     g.levels = 3;
     for (int k = 0; k < repeats; ++k) {
@@ -32,7 +23,7 @@ int main(int argc, char** argv) {
         const PointContactResult r = solve_point_contact(in, g);
         const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("wall %.2f s cpu %.2f s: hc %.1f nm hmin %.1f nm mu %.5f rise %.1f K outer %d fine sweeps %d\n", wall, cpu,
+        std::printf("wall %.2f s cpu %.2f s: hc %.3f nm hmin %.3f nm mu %.6f rise %.3f K outer %d fine sweeps %d\n", wall, cpu,
                     r.central_film_m * 1e9, r.minimum_film_m * 1e9, r.friction_coefficient, r.max_temperature_rise_K,
                     r.thermal_iterations, r.stats.fine_sweeps);
         std::fflush(stdout);

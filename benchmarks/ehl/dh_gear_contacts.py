@@ -108,8 +108,12 @@ def main(models, ladder=False, only=None):
                       f"dT {v['max_temperature_rise']:.1f} K  {time.perf_counter() - t0:.1f} s", flush=True)
 
 
+def arguments(argv, default_model):
+    """The models named in argv (default: [default_model]), the `only=NAME` contact, the other words."""
+    only = next((a.split("=", 1)[1] for a in argv if a.startswith("only=")), None)
+    return [a for a in argv if a in MODELS] or [default_model], only, set(argv)
+
+
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    only = next((a.split("=", 1)[1] for a in args if a.startswith("only=")), None)
-    models = [a for a in args if a in MODELS] or ["iso"]
-    main(models, ladder="ladder" in args, only=only)
+    models, only, words = arguments(sys.argv[1:], "iso")
+    main(models, ladder="ladder" in words, only=only)

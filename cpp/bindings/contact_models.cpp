@@ -91,8 +91,42 @@ void expose_contact_models(py::module_& m) {
         m, "NumericalPointContact",
         "The multigrid EHL point contact behind ContactModel; lubricant, solids, switches, grid and solver options "
         "from an [ehl] case (its load and speeds are replaced by each position's).")
-        .def(py::init([](const studies::EhlContactCase& c) { return ehl::NumericalPointContact(c.contact, c.grid, c.solver); }),
-             "case"_a);
+        .def(py::init([](const studies::EhlContactCase& c, bool warm_start) {
+                 ehl::WarmStartOptions w;
+                 w.enabled = warm_start;
+                 return std::make_shared<ehl::NumericalPointContact>(c.contact, c.grid, c.solver, w);
+             }),
+             "case"_a, "warm_start"_a = true,
+             "warm_start: start each solve from the stored converged state of the nearest previous conditions when they "
+             "are close (the same contact in the next coupled iteration; docs/ehl.md \"Warm start\").")
+        .def_property(
+            "warm_start", [](const ehl::NumericalPointContact& m) { return m.warm_start_options().enabled; },
+            &ehl::NumericalPointContact::set_warm_start, "Warm start on / off (off also drops the stored states).")
+        .def(
+            "copy", [](const ehl::NumericalPointContact& m) { return std::make_shared<ehl::NumericalPointContact>(m); },
+            "An independent model with the same configuration and (shared, read-only) stored states and statistics.")
+        .def("clear_warm_start", &ehl::NumericalPointContact::clear_warm_start,
+             "Drop the stored states and zero the warm-start statistics.")
+        .def_property_readonly(
+            "warm_start_statistics",
+            [](const ehl::NumericalPointContact& m) {
+                const ehl::WarmStartStatistics s = m.warm_start_statistics();
+                py::dict d;
+                d["warm"] = s.warm;
+                d["cold"] = s.cold;
+                d["fallbacks"] = s.fallbacks;
+                d["stored"] = s.stored;
+                d["warm_cycles"] = s.warm_cycles;
+                d["cold_cycles"] = s.cold_cycles;
+                d["warm_outer_iterations"] = s.warm_outer_iterations;
+                d["cold_outer_iterations"] = s.cold_outer_iterations;
+                d["warm_seconds"] = s.warm_seconds;
+                d["cold_seconds"] = s.cold_seconds;
+                return d;
+            },
+            "Solves since construction / clear_warm_start(): warm (from a stored state), cold, fallbacks (warm solves "
+            "that failed and were repeated cold, also counted in cold), stored (states held); totals of the converged warm / "
+            "cold solves: *_cycles (finest grid), *_outer_iterations, *_seconds (wall).");
     m.def(
         "evaluate_contact_path",
         [](const tr::ContactModel& model, const Array& load_N, const Array& radius_x_m, const Array& radius_y_m,

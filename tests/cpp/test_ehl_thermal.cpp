@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ehl_ball_case.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 #include "tribodyn/ehl/thermal.hpp"
@@ -19,18 +20,7 @@ using namespace tribodyn::ehl;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-PointContactInput gear_like_case(double slide_to_roll) {
-    // Steel ball-like contact, w = 100 N, Rx = Ry = 10 mm, E' = 220 GPa, u_m = 5 m/s (M ~ 92, L ~ 16).
-    PointContactInput in;
-    in.load_N = 100.0;
-    in.radius_x_m = in.radius_y_m = 0.01;
-    in.reduced_modulus_Pa = 2.2e11;
-    in.speed_1_m_s = 5.0 * (1.0 + 0.5 * slide_to_roll);
-    in.speed_2_m_s = 5.0 * (1.0 - 0.5 * slide_to_roll);
-    in.fluid.viscosity_Pa_s = 0.04;
-    in.fluid.pressure_viscosity_per_Pa = 2e-8;
-    return in;
-}
+PointContactInput gear_like_case(double slide_to_roll) { return test::steel_ball_contact(slide_to_roll); }
 }  // namespace
 
 TEST(EhlThermal, CrossFilmNewtonianLimitIsClassicalReynolds) {

@@ -1,16 +1,31 @@
-// The numerical EHL point contact behind the ContactModel interface (see contact_model.hpp).
+// The numerical EHL point contact behind the ContactModel interface, with its warm-start store (see
+// contact_model.hpp).
 #include "tribodyn/ehl/contact_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
 
-NumericalPointContact::NumericalPointContact(PointContactInput base, GridOptions grid, SolverOptions options)
-    : base_(std::move(base)), grid_(grid), options_(options) {
+NumericalPointContact::NumericalPointContact(PointContactInput base, GridOptions grid, SolverOptions options,
+                                             WarmStartOptions warm_start)
+    : base_(std::move(base)), grid_(grid), options_(options), warm_(warm_start) {
     validate(base_.fluid);
     require(base_.reduced_modulus_Pa > 0, "PointContactInput.reduced_modulus_Pa: expected E' > 0 [Pa]");
+    require(warm_.max_load_change > 0 && warm_.max_radius_change > 0 && warm_.max_speed_change > 0 &&
+                warm_.max_sliding_change > 0 && warm_.max_angle_change_rad > 0,
+            "WarmStartOptions.max_*_change: expected limits > 0");
+    require(warm_.capacity >= 1, "WarmStartOptions.capacity: expected >= 1");
+}
+
+NumericalPointContact::NumericalPointContact(const NumericalPointContact& o)
+    : base_(o.base_), grid_(o.grid_), options_(o.options_), warm_(o.warm_) {
+    std::lock_guard<std::mutex> lock(o.mutex_);
+    entries_ = o.entries_;
+    clock_ = o.clock_;
+    stats_ = o.stats_;
 }
 
 PointContactInput NumericalPointContact::input_for(const tribology::ContactConditions& c) const {
@@ -29,8 +44,76 @@ PointContactInput NumericalPointContact::input_for(const tribology::ContactCondi
     return in;
 }
 
+double NumericalPointContact::distance(const tribology::ContactConditions& c, const tribology::ContactConditions& e) const {
+    auto log_change = [](double a, double b) { return a > 0 && b > 0 ? std::abs(std::log(a / b)) : INFINITY; };
+    return std::max({log_change(c.load_N, e.load_N) / warm_.max_load_change,
+                     log_change(c.radius_x_m, e.radius_x_m) / warm_.max_radius_change,
+                     log_change(c.radius_y_m, e.radius_y_m) / warm_.max_radius_change,
+                     log_change(c.entrainment_speed_m_s, e.entrainment_speed_m_s) / warm_.max_speed_change,
+                     std::abs(c.sliding_speed_m_s - e.sliding_speed_m_s) / c.entrainment_speed_m_s / warm_.max_sliding_change,
+                     std::abs(c.entrainment_angle_rad - e.entrainment_angle_rad) / warm_.max_angle_change_rad});
+}
+
+PointContactResult NumericalPointContact::solve(const tribology::ContactConditions& c) const {
+    const PointContactInput in = input_for(c);
+    std::shared_ptr<const PointContactState> start;
+    bool enabled = false;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        enabled = warm_.enabled;
+        if (enabled) {
+            double best = 1.0;
+            for (Entry& e : entries_) {
+                const double d = distance(c, e.conditions);
+                if (d <= best) {
+                    best = d;
+                    start = e.state;
+                }
+            }
+        }
+        ++(start ? stats_.warm : stats_.cold);
+    }
+    auto state = enabled ? std::make_shared<PointContactState>() : nullptr;
+    PointContactResult r;
+    bool solved = false;
+    if (start) {
+        try {
+            r = solve_point_contact(in, grid_, options_, start.get(), state.get());
+            solved = true;
+        } catch (const SolverError&) {
+            // A warm solve that fails (e.g. a state too far from the new conditions after all) is repeated cold;
+            // a cold failure is the contact's own and propagates.
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++stats_.fallbacks;
+            ++stats_.cold;
+        }
+    }
+    if (!solved) r = solve_point_contact(in, grid_, options_, nullptr, state.get());
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        int finest = 0, cycles = 0;
+        for (const auto& h : r.stats.history) finest = std::max(finest, h.level);
+        for (const auto& h : r.stats.history) cycles += h.level == finest;
+        (r.warm_started ? stats_.warm_cycles : stats_.cold_cycles) += static_cast<std::size_t>(cycles);
+        (r.warm_started ? stats_.warm_outer_iterations : stats_.cold_outer_iterations) +=
+            static_cast<std::size_t>(r.thermal_iterations);
+        (r.warm_started ? stats_.warm_seconds : stats_.cold_seconds) += r.solve_seconds;
+        if (!state) return r;
+        // The new state replaces the one it started from (the same contact moved on); then the oldest
+        // beyond the capacity is dropped.
+        if (start)
+            entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.state == start; }),
+                           entries_.end());
+        entries_.push_back(Entry{c, std::move(state), ++clock_});
+        while (entries_.size() > warm_.capacity)
+            entries_.erase(std::min_element(entries_.begin(), entries_.end(),
+                                            [](const Entry& a, const Entry& b) { return a.stored_at < b.stored_at; }));
+    }
+    return r;
+}
+
 tribology::ContactResponse NumericalPointContact::evaluate(const tribology::ContactConditions& c) const {
-    const PointContactResult r = solve_point_contact(input_for(c), grid_, options_);
+    const PointContactResult r = solve(c);
     tribology::ContactResponse out;
     out.central_film_m = r.central_film_m;
     out.minimum_film_m = r.minimum_film_m;
@@ -42,6 +125,25 @@ tribology::ContactResponse NumericalPointContact::evaluate(const tribology::Cont
     out.power_loss_W = r.friction_force_N * std::abs(c.sliding_speed_m_s);
     if (base_.thermal) out.max_temperature_rise_K = r.max_temperature_rise_K;
     return out;
+}
+
+void NumericalPointContact::set_warm_start(bool enabled) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    warm_.enabled = enabled;
+    if (!enabled) entries_.clear();
+}
+
+void NumericalPointContact::clear_warm_start() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.clear();
+    stats_ = WarmStartStatistics{};
+}
+
+WarmStartStatistics NumericalPointContact::warm_start_statistics() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    WarmStartStatistics s = stats_;
+    s.stored = entries_.size();
+    return s;
 }
 
 std::string NumericalPointContact::name() const {

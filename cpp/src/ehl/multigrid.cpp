@@ -213,13 +213,114 @@ ConvergenceRecord record(Context& c, int l, int cyc) {
     return r;
 }
 
+/// What the finest grid's change is measured against (the algebraic stop, SolverOptions::algebraic_fraction):
+/// the films of the next coarser grid, or (warm start, relative_* >= 0) a grid change carried over.
+struct DiscretisationReference {
+    double central = 0, minimum = 0;
+    double relative_central = -1, relative_minimum = -1;
+};
+
+/// Cycles grid l (the top of the current FMG stage, already initialised) until its stop: at most two cycles
+/// on an intermediate grid, on the finest until the algebraic error is below the discretisation error
+/// (SolverError otherwise). A divergent cycle is undone and repeated with halved relaxation factors.
+void converge_level(Context& c, int l, const DiscretisationReference& ref) {
+    std::vector<Level>& levels = c.levels;
+    const Scales& sc = c.sc;
+    const Fluid& fluid = c.fluid;
+    const SolverOptions& opt = c.opt;
+    MultigridStats& stats = c.stats;
+    const int nl = static_cast<int>(levels.size());
+    Level& F = levels[l];
+    double prev = central_film(F), prev_min = minimum_film(F);
+    bool done = false;
+    // Intermediate FMG grids get at most two cycles (their solution only seeds the next grid);
+    // the finest is cycled until the algebraic change is below a fraction of the discretisation error.
+    const int max_cycles = l == nl - 1 ? opt.max_cycles_per_level : 2;
+    const double delta_film = sc.hertz_approach_m / sc.film_scale_m();  // Hertz approach in film units
+    double best_residual = INFINITY, last_dc = 0.0, last_dm = 0.0;
+    int backoffs = 0;
+    c.top = l;
+    for (int k = 1; k <= max_cycles && !done; ++k) {
+        const std::vector<double> P_save = F.P;
+        const double H00_save = F.H00;
+        bool bad = false;
+        ConvergenceRecord r;
+        try {
+            cycle(c, l);
+            r = record(c, l, k);
+            // Divergence: the residual grows tenfold AND the film jumps. The residual alone is noisy at
+            // high M (nodes of the inlet meniscus and the outlet flip between P = 0 and P > 0; measured
+            // 0.003 -> 0.034 between two cycles while the central film moved 0.7 %).
+            const double jump = std::abs(r.central_film - prev) / std::max(std::abs(prev), 1e-12);
+            bad = (r.residual > 10.0 * best_residual && jump > 0.05) || !std::isfinite(r.residual) ||
+                  !std::isfinite(r.central_film);
+        } catch (const SolverError&) {
+            bad = true;
+        }
+        if (bad) {
+            // Divergent cycle: restore, halve the relaxation factors and repeat (at most 4 times).
+            if (++backoffs > 4)
+                throw SolverError("EHL multigrid diverged on the " + std::to_string(F.nx) + "x" + std::to_string(F.ny) +
+                                  " grid after lowering the relaxation factors 4 times; " + summarize(stats.history));
+            F.P = P_save;
+            F.H00 = H00_save;
+            update_film_and_coefficients(F, sc, fluid);
+            halve_relaxation_factors(c.opt);
+            --k;
+            continue;
+        }
+        best_residual = std::min(best_residual, r.residual);
+        if (l == nl - 1) stats.cycles_on_finest = k;
+        const double disc = ref.relative_central >= 0.0 ? ref.relative_central * std::abs(r.central_film)
+                                                      : std::abs(r.central_film - ref.central);
+        const double disc_min = ref.relative_minimum >= 0.0 ? ref.relative_minimum * std::abs(r.minimum_film)
+                                                            : std::abs(r.minimum_film - ref.minimum);
+        // Algebraic error estimate from the change per cycle and the observed contraction rho:
+        // e = change * rho / (1 - rho) (rho clipped to [0.2, 0.9]; 0.5 before two changes are known).
+        const double dc = std::abs(r.central_film - prev), dm = std::abs(r.minimum_film - prev_min);
+        auto estimate = [](double d, double d_last) {
+            const double rho = d_last > 0 ? std::clamp(d / d_last, 0.2, 0.9) : 0.5;
+            return d * rho / (1.0 - rho);
+        };
+        // The load error moves the film through the elastic approach delta (dry-contact sensitivity
+        // dW/W = 1.5 d(delta)/delta): at high M a 1e-3 load error is a per-cent film error, so the load
+        // is held to the film tolerance too.
+        const double film_from_load = delta_film * std::abs(r.load_error) / 1.5;
+        // Film steady (algebraic error below a fraction of the change from the coarser grid), load balanced,
+        // AND the residual down to the estimated truncation error of this grid (Brandt's stop): without the
+        // last test a period-2 oscillation of the cycles could pass the film test by chance (issue 11).
+        const double ec = estimate(dc, last_dc), em = estimate(dm, last_dm);
+        done = ec < std::min(opt.algebraic_fraction * disc, opt.film_tolerance * r.central_film) &&
+               em < std::min(opt.algebraic_fraction * disc_min, opt.film_tolerance * r.minimum_film) &&
+               std::abs(r.load_error) < 1e-3 && film_from_load < opt.film_tolerance * r.minimum_film &&
+               (l < nl - 1 || r.residual <= opt.residual_fraction * r.truncation_error);
+        if (l == nl - 1) {
+            if (k == 1) stats.first_residual = r.residual;
+            stats.final_residual = r.residual;
+            stats.truncation_error = r.truncation_error;
+            stats.algebraic_error_central = ec / std::abs(r.central_film);
+            stats.algebraic_error_minimum = em / std::abs(r.minimum_film);
+            stats.grid_change_central = disc / std::abs(r.central_film);
+            stats.grid_change_minimum = disc_min / std::abs(r.minimum_film);
+        }
+        last_dc = k > 1 ? dc : 0.0;  // the first change includes the FMG interpolation error
+        last_dm = k > 1 ? dm : 0.0;
+        prev = r.central_film;
+        prev_min = r.minimum_film;
+    }
+    if (!done && l == nl - 1)
+        throw SolverError("EHL multigrid did not reach the discretisation error on the " + std::to_string(F.nx) + "x" +
+                          std::to_string(F.ny) + " grid in " + std::to_string(opt.max_cycles_per_level) +
+                          " cycles (stop: residual <= " + std::to_string(opt.residual_fraction) +
+                          " x the estimated truncation error, film steady, load balanced); " + summarize(stats.history));
+}
+
 }  // namespace
 
 MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt) {
     MultigridStats stats;
     Context c{levels, sc, fluid, opt, stats, {}, {}, {}};
     const int nl = static_cast<int>(levels.size());
-    const double delta_film = sc.hertz_approach_m / sc.film_scale_m();  // Hertz approach in film units
     Level& L0 = levels[0];
     L0.load_rhs = sc.load;
     std::fill(L0.f.begin(), L0.f.end(), 0.0);
@@ -245,86 +346,28 @@ MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Flu
         F.load_rhs = sc.load;
         std::fill(F.f.begin(), F.f.end(), 0.0);
         update_film_and_coefficients(F, sc, fluid);
-        const double coarse_film = central_film(C), coarse_min = minimum_film(C);
-        double prev = central_film(F), prev_min = minimum_film(F);
-        bool done = false;
-        // Intermediate FMG grids get at most two cycles (their solution only seeds the next grid);
-        // the finest is cycled until the algebraic change is below a fraction of the discretisation error.
-        const int max_cycles = l == nl - 1 ? opt.max_cycles_per_level : 2;
-        double best_residual = INFINITY, last_dc = 0.0, last_dm = 0.0;
-        int backoffs = 0;
-        c.top = l;
-        for (int k = 1; k <= max_cycles && !done; ++k) {
-            const std::vector<double> P_save = F.P;
-            const double H00_save = F.H00;
-            bool bad = false;
-            ConvergenceRecord r;
-            try {
-                cycle(c, l);
-                r = record(c, l, k);
-                // Divergence: the residual grows tenfold AND the film jumps. The residual alone is noisy at
-                // high M (nodes of the inlet meniscus and the outlet flip between P = 0 and P > 0; measured
-                // 0.003 -> 0.034 between two cycles while the central film moved 0.7 %).
-                const double jump = std::abs(r.central_film - prev) / std::max(std::abs(prev), 1e-12);
-                bad = (r.residual > 10.0 * best_residual && jump > 0.05) || !std::isfinite(r.residual) ||
-                      !std::isfinite(r.central_film);
-            } catch (const SolverError&) {
-                bad = true;
-            }
-            if (bad) {
-                // Divergent cycle: restore, halve the relaxation factors and repeat (at most 4 times).
-                if (++backoffs > 4)
-                    throw SolverError("EHL multigrid diverged on the " + std::to_string(F.nx) + "x" + std::to_string(F.ny) +
-                                      " grid after lowering the relaxation factors 4 times; " + summarize(stats.history));
-                F.P = P_save;
-                F.H00 = H00_save;
-                update_film_and_coefficients(F, sc, fluid);
-                halve_relaxation_factors(c.opt);
-                --k;
-                continue;
-            }
-            best_residual = std::min(best_residual, r.residual);
-            if (l == nl - 1) stats.cycles_on_finest = k;
-            const double disc = std::abs(r.central_film - coarse_film), disc_min = std::abs(r.minimum_film - coarse_min);
-            // Algebraic error estimate from the change per cycle and the observed contraction rho:
-            // e = change * rho / (1 - rho) (rho clipped to [0.2, 0.9]; 0.5 before two changes are known).
-            const double dc = std::abs(r.central_film - prev), dm = std::abs(r.minimum_film - prev_min);
-            auto estimate = [](double d, double d_last) {
-                const double rho = d_last > 0 ? std::clamp(d / d_last, 0.2, 0.9) : 0.5;
-                return d * rho / (1.0 - rho);
-            };
-            // The load error moves the film through the elastic approach delta (dry-contact sensitivity
-            // dW/W = 1.5 d(delta)/delta): at high M a 1e-3 load error is a per-cent film error, so the load
-            // is held to the film tolerance too.
-            const double film_from_load = delta_film * std::abs(r.load_error) / 1.5;
-            // Film steady (algebraic error below a fraction of the change from the coarser grid), load balanced,
-            // AND the residual down to the estimated truncation error of this grid (Brandt's stop): without the
-            // last test a period-2 oscillation of the cycles could pass the film test by chance (issue 11).
-            const double ec = estimate(dc, last_dc), em = estimate(dm, last_dm);
-            done = ec < std::min(opt.algebraic_fraction * disc, opt.film_tolerance * r.central_film) &&
-                   em < std::min(opt.algebraic_fraction * disc_min, opt.film_tolerance * r.minimum_film) &&
-                   std::abs(r.load_error) < 1e-3 && film_from_load < opt.film_tolerance * r.minimum_film &&
-                   (l < nl - 1 || r.residual <= opt.residual_fraction * r.truncation_error);
-            if (l == nl - 1) {
-                if (k == 1) stats.first_residual = r.residual;
-                stats.final_residual = r.residual;
-                stats.truncation_error = r.truncation_error;
-                stats.algebraic_error_central = ec / std::abs(r.central_film);
-                stats.algebraic_error_minimum = em / std::abs(r.minimum_film);
-                stats.grid_change_central = disc / std::abs(r.central_film);
-                stats.grid_change_minimum = disc_min / std::abs(r.minimum_film);
-            }
-            last_dc = k > 1 ? dc : 0.0;  // the first change includes the FMG interpolation error
-            last_dm = k > 1 ? dm : 0.0;
-            prev = r.central_film;
-            prev_min = r.minimum_film;
-        }
-        if (!done && l == nl - 1)
-            throw SolverError("EHL multigrid did not reach the discretisation error on the " + std::to_string(F.nx) + "x" +
-                              std::to_string(F.ny) + " grid in " + std::to_string(opt.max_cycles_per_level) +
-                              " cycles (stop: residual <= " + std::to_string(opt.residual_fraction) +
-                              " x the estimated truncation error, film steady, load balanced); " + summarize(stats.history));
+        converge_level(c, l, DiscretisationReference{central_film(C), minimum_film(C)});
     }
+    return stats;
+}
+
+MultigridStats solve_finest(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt,
+                            double grid_change_central, double grid_change_minimum) {
+    MultigridStats stats;
+    Context c{levels, sc, fluid, opt, stats, {}, {}, {}};
+    Level& F = levels.back();
+    F.load_rhs = sc.load;
+    std::fill(F.f.begin(), F.f.end(), 0.0);
+    update_film_and_coefficients(F, sc, fluid);
+    c.load_step = load_step_for(opt, sc, central_film(F));
+    const int l = static_cast<int>(levels.size()) - 1;
+    if (l == 0) {  // one grid: relaxed with the load balance as the coarsest grid of an FMG pass
+        relax_with_load(c, F, opt.coarsest_sweeps, 0);
+        record(c, 0, 1);
+        return stats;
+    }
+    c.top = l;
+    converge_level(c, l, DiscretisationReference{0.0, 0.0, std::max(grid_change_central, 0.0), std::max(grid_change_minimum, 0.0)});
     return stats;
 }
 

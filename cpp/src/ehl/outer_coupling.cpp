@@ -10,6 +10,12 @@
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
+namespace {
+// The energy equation's iteration within one outer update (see OuterCoupling::update).
+constexpr double kEnergyToleranceK = 0.01;       ///< largest temperature change of the last sweep [K]
+constexpr double kEnergyRelativeTolerance = 0.01;  ///< ... or this fraction of the first sweep's change
+constexpr int kMaxEnergySweeps = 30;
+}  // namespace
 
 OuterCoupling::OuterCoupling(const PointContactInput& in, const SolverOptions& opt)
     : generalized_(in.thermal || in.non_newtonian),
@@ -35,10 +41,18 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
     if (generalized_) {
         update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
         if (in.thermal && !isothermal_start_) {
-            // The energy equation is converged for the current pressure and film (to 0.01 K, at most 30
-            // sweeps): stopping early left the outer iteration to judge convergence on a lagging temperature.
-            for (int sweep = 0; sweep < 30; ++sweep)
-                if (update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_) < 0.01) break;
+            // The energy equation is converged for the current pressure and film (at most 30 sweeps): stopping
+            // after a fixed few left the outer iteration to judge convergence on a lagging temperature. To 0.01 K,
+            // or to 1 % of the first sweep's change when that is larger (how far the new P and H move the
+            // temperature, which the next outer iteration moves again): measured on the thermal Ree-Eyring
+            // 129^2 case (benchmarks/ehl/bench_ehl_thermal_eyring.cpp) 14 instead of 24 sweeps, film +2.4e-5,
+            // temperature rise +3e-5 relative, the same outer iterations.
+            double tolerance_K = kEnergyToleranceK;
+            for (int sweep = 0; sweep < kMaxEnergySweeps; ++sweep) {
+                const double dT = update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_);
+                if (sweep == 0) tolerance_K = std::max(kEnergyToleranceK, kEnergyRelativeTolerance * dT);
+                if (dT < tolerance_K) break;
+            }
             update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
         }
         for (std::size_t l = levels.size() - 1; l > 0; --l) {
@@ -67,9 +81,9 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
     return pa_max > 0.0 ? change / pa_max : 0.0;
 }
 
-void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options) {
+void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options, bool warm) {
     omega_floor_ = cycle_options.omega_gauss_seidel / 8.0;
-    isothermal_start_ = th_.thermal && th_.non_newtonian;
+    isothermal_start_ = th_.thermal && th_.non_newtonian && !warm;
     prev_c_ = central;
     prev_m_ = minimum;
     last_dc_ = last_dm_ = 0.0;

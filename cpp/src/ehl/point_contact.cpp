@@ -34,14 +34,17 @@ void hertz_guess(Level& L, const PointContactInput& in, const Scales& sc) {
 }
 
 /// Film constant giving a central film equal to the Nijenbanning et al. estimate.
+double nijenbanning_estimate_m(const PointContactInput& in, const Scales& sc) {
+    const double rs = 1.0 / gap_curvature(in.radius_x_m, in.radius_y_m, in.entrainment_angle_rad).yy;  // across the entrainment
+    return tribology::nijenbanning_central_film_m(in.load_N, 2.0 * sc.mean_speed_m_s, in.fluid.viscosity_Pa_s,
+                                                  std::max(in.fluid.pressure_viscosity_per_Pa, 0.0), in.reduced_modulus_Pa,
+                                                  sc.radius_m, rs);
+}
+
 void film_constant_guess(Level& L, const PointContactInput& in, const Scales& sc) {
     L.H00 = 0.0;
     update_film_and_coefficients(L, sc, in.fluid);
-    const double rs = 1.0 / gap_curvature(in.radius_x_m, in.radius_y_m, in.entrainment_angle_rad).yy;  // across the entrainment
-    const double h_est = tribology::nijenbanning_central_film_m(in.load_N, 2.0 * sc.mean_speed_m_s, in.fluid.viscosity_Pa_s,
-                                                                std::max(in.fluid.pressure_viscosity_per_Pa, 0.0),
-                                                                in.reduced_modulus_Pa, sc.radius_m, rs);
-    L.H00 = h_est / sc.film_scale_m() - central_film(L);
+    L.H00 = nijenbanning_estimate_m(in, sc) / sc.film_scale_m() - central_film(L);
 }
 
 void fill_isothermal_result(const Level& F, const PointContactInput& in, const Scales& sc, PointContactResult& res) {
@@ -101,6 +104,46 @@ PointContactInput input_from_moes(double M, double L, double reduced_modulus_Pa,
 }
 
 PointContactResult solve_point_contact(const PointContactInput& in, const GridOptions& grid, const SolverOptions& options) {
+    return solve_point_contact(in, grid, options, nullptr, nullptr);
+}
+
+namespace {
+
+/// The converged state of the finest grid for a later warm start (warm_start.hpp).
+void save_state(const Level& F, const Scales& sc, const PointContactInput& in, const OuterCoupling& outer,
+                const PointContactResult& res, PointContactState& s) {
+    s = PointContactState{};
+    s.input = in;
+    s.input.profile = SurfaceProfile{};  // the profile is the input's, not part of the state
+    s.scales = sc;
+    s.nx = F.nx;
+    s.ny = F.ny;
+    s.x0 = F.x0;
+    s.y0 = F.y0;
+    s.h = F.h;
+    s.P = F.P;
+    s.Pa = F.Pa;
+    s.eps_factor = F.eps_factor;
+    s.rho_factor = F.rho_factor;
+    s.eps_factor_slope = F.eps_factor_slope;
+    s.factor_P = F.factor_P;
+    s.H00 = F.H00;
+    s.central_film_m = res.central_film_m;
+    const ThermalState& t = outer.state();
+    s.thermal.nz = t.nz;
+    s.thermal.T = t.T;
+    s.thermal.surface_1_K = t.surface_1_K;
+    s.thermal.surface_2_K = t.surface_2_K;
+    s.thermal.mid_K = t.mid_K;
+    s.outer_relaxation = outer.relaxation();
+    s.grid_change_central = res.stats.grid_change_central;
+    s.grid_change_minimum = res.stats.grid_change_minimum;
+}
+
+}  // namespace
+
+PointContactResult solve_point_contact(const PointContactInput& in, const GridOptions& grid, const SolverOptions& options,
+                                       const PointContactState* warm_start, PointContactState* final_state) {
     require(options.wedge_order == 1 || options.wedge_order == 2, "SolverOptions.wedge_order: expected 1 or 2");
     require(options.omega_gauss_seidel > 0 && options.omega_gauss_seidel <= 1.5, "SolverOptions.omega_gauss_seidel: expected (0, 1.5]");
     require(options.omega_jacobi > 0 && options.omega_jacobi <= 1.0, "SolverOptions.omega_jacobi: expected (0, 1]");
@@ -115,7 +158,26 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     std::vector<Level> levels = build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile);
     PointContactResult res;
     Level* fine = &levels.back();
-    if (opt.multigrid) {
+    OuterCoupling outer(in, opt);
+    SolverOptions outer_opt = opt;  // the cycles' options of the outer iteration (its damping lowers the factors)
+    res.warm_started = warm_start && opt.multigrid && warm_start_compatible(*warm_start, in);
+    if (res.warm_started) {
+        const PointContactState& w = *warm_start;
+        ThermalState thermal;
+        apply_warm_start(w, *fine, sc, in, thermal);
+        if (outer.active()) {
+            // The outer iteration continues from the state's factors, temperatures and factor relaxation; the
+            // isothermal cycles of the cold start (the FMG pass) are skipped. The cycles start from the options'
+            // relaxation factors, not from the damped ones the state's iteration ended with: measured
+            // (benchmarks/ehl/bench_ehl_warm_start.cpp, thermal Ree-Eyring 129^2, load +2 %), the damped ones
+            // took 12 finest-grid cycles (residual falling 0.77 per cycle), the undamped ones 6.
+            outer.restore(std::move(thermal), w.outer_relaxation);
+            res.stats.grid_change_central = w.grid_change_central;
+            res.stats.grid_change_minimum = w.grid_change_minimum;
+        } else {
+            res.stats = solve_finest(levels, sc, in.fluid, opt, w.grid_change_central, w.grid_change_minimum);
+        }
+    } else if (opt.multigrid) {
         hertz_guess(levels[0], in, sc);
         film_constant_guess(levels[0], in, sc);
         res.stats = solve_fmg(levels, sc, in.fluid, opt);
@@ -124,12 +186,10 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
         film_constant_guess(*fine, in, sc);
         res.stats = solve_single_grid(*fine, sc, in.fluid, opt);
     }
-    OuterCoupling outer(in, opt);
     if (outer.active()) {
         Level& F = *fine;
-        SolverOptions outer_opt = opt;
         double prev_c = central_film(F);
-        outer.start(prev_c, minimum_film(F), outer_opt);
+        outer.start(prev_c, minimum_film(F), opt, res.warm_started);
         bool converged = false;
         int backoffs = 0;
         for (int it = 1; it <= opt.max_thermal_iterations && !converged; ++it) {
@@ -188,6 +248,7 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     if (!(res.minimum_film_m > 0))
         throw SolverError("EHL solution has a non-positive film (" + std::to_string(res.minimum_film_m) +
                           " m): the contact is outside the full-film range of this solver; " + summarize(res.stats.history));
+    if (final_state) save_state(*fine, sc, in, outer, res, *final_state);
     outer.fill_result(*fine, sc, in, res);
     res.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;

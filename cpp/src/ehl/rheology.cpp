@@ -35,12 +35,25 @@ void validate(const Fluid& f) {
 }
 
 double viscosity_ratio(const Fluid& f, double p, double T) {
+    double r;
+    viscosity_ratios(f, p, &T, 1, &r);
+    return r;
+}
+
+void viscosity_ratios(const Fluid& f, double p, const double* T, int n, double* out) {
     const double pp = p > 0.0 ? p : 0.0;
-    if (f.viscosity_model == ViscosityModel::Barus)
-        return std::exp(f.pressure_viscosity_per_Pa * pp - f.temperature_viscosity_per_K * (T - f.temperature_K));
+    if (f.viscosity_model == ViscosityModel::Barus) {
+        for (int k = 0; k < n; ++k)
+            out[k] = std::exp(f.pressure_viscosity_per_Pa * pp - f.temperature_viscosity_per_K * (T[k] - f.temperature_K));
+        return;
+    }
+    // The pressure term is shared by the n temperatures (one pow instead of n, and the constants once).
     const double lnA = std::log(f.viscosity_Pa_s) + 9.67;
-    const double thermal = std::pow((T - 138.0) / (f.temperature_K - 138.0), -f.roelands_S0);
-    return std::exp(lnA * (-1.0 + std::pow(1.0 + pp / f.roelands_p0_Pa, f.roelands_z()) * thermal));
+    const double pressure = std::pow(1.0 + pp / f.roelands_p0_Pa, f.roelands_z());
+    for (int k = 0; k < n; ++k) {
+        const double thermal = std::pow((T[k] - 138.0) / (f.temperature_K - 138.0), -f.roelands_S0);
+        out[k] = std::exp(lnA * (-1.0 + pressure * thermal));
+    }
 }
 
 double density_ratio(const Fluid& f, double p, double T) {

@@ -8,26 +8,44 @@
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
-CrossFilm cross_film(double p, double h, double px, const double* T, int nz, double u1, double u2, const Fluid& f,
-                     bool eyring, double* u_out, double* heat_out) {
-    thread_local std::vector<double> eta, etas, rho, A, B;
-    eta.resize(nz);
-    etas.resize(nz);
-    rho.resize(nz);
+namespace {
+
+/// Viscosity [Pa s] and density (in rho0) at the nz film points: what the cross-film integrals of one node
+/// share whatever the pressure gradient (the flux control and the factor slopes call them repeatedly).
+struct FilmLayers {
+    std::vector<double> eta, inv_eta, rho;
+    void at(double p, const double* T, int nz, const Fluid& f) {
+        eta.resize(nz);
+        inv_eta.resize(nz);
+        rho.resize(nz);
+        viscosity_ratios(f, p, T, nz, eta.data());
+        for (int k = 0; k < nz; ++k) {
+            eta[k] *= f.viscosity_Pa_s;
+            inv_eta[k] = 1.0 / eta[k];
+            rho[k] = density_ratio(f, p, T[k]);
+        }
+    }
+};
+
+/// cross_film on prepared layers. tau1_guess (finite): the Newton start of the Ree-Eyring surface stress (a
+/// neighbouring solve's); else the Eyring Couette estimate with the mean viscosity.
+CrossFilm cross_film_layers(const FilmLayers& L, double h, double px, int nz, double u1, double u2, const Fluid& f,
+                            bool eyring, double* u_out, double* heat_out, double tau1_guess = NAN) {
+    thread_local std::vector<double> etas, A, B;
+    etas.assign(L.eta.begin(), L.eta.end());
     A.resize(nz);
     B.resize(nz);
+    const std::vector<double>& eta = L.eta;
+    const std::vector<double>& rho = L.rho;
     const double dz = h / (nz - 1);
-    for (int k = 0; k < nz; ++k) {
-        eta[k] = f.viscosity_Pa_s * viscosity_ratio(f, p, T[k]);
-        rho[k] = density_ratio(f, p, T[k]);
-        etas[k] = eta[k];
-    }
     double F0 = 0, F1 = 0, tau1 = 0;
     const double tau0 = f.eyring_stress_Pa;
     if (eyring) {
         // Shear stress tau(z) = tau1 + px z; the surface speed difference fixes tau1:
         // g(tau1) = int (tau0/eta) sinh(tau/tau0) dz - (u2 - u1) = 0, monotone increasing in tau1.
-        // Safeguarded Newton on a bracket kept inside sinh's range.
+        // Safeguarded Newton on a bracket kept inside sinh's range. sinh and cosh from one expm1 (e = expm1(|x|):
+        // sinh = e (1 + 1/(e + 1)) / 2, cosh = 1 + e (1 - 1/(e + 1)) / 2; no cancellation at small x, no
+        // overflow up to the clip).
         const double lim = 600.0 * tau0;
         auto g = [&](double t1, double& dg) {
             double v = 0.0;
@@ -35,16 +53,21 @@ CrossFilm cross_film(double p, double h, double px, const double* T, int nz, dou
             for (int k = 0; k < nz; ++k) {
                 const double x = std::clamp((t1 + px * k * dz) / tau0, -650.0, 650.0);
                 const double w = (k == 0 || k == nz - 1) ? 0.5 * dz : dz;
-                v += w * tau0 / eta[k] * std::sinh(x);
-                dg += w / eta[k] * std::cosh(x);
+                const double e = std::expm1(std::abs(x)), r = 1.0 / (e + 1.0);
+                const double sh = std::copysign(0.5 * e * (1.0 + r), x), ch = 1.0 + 0.5 * e * (1.0 - r);
+                v += w * tau0 * L.inv_eta[k] * sh;
+                dg += w * L.inv_eta[k] * ch;
             }
             return v - (u2 - u1);
         };
         double lo = -lim - std::abs(px) * h, hi = lim + std::abs(px) * h;
-        // Start from the Eyring Couette estimate with the mean viscosity.
-        double etam = 0.0;
-        for (int k = 0; k < nz; ++k) etam += eta[k] / nz;
-        double t = tau0 * std::asinh(etam * (u2 - u1) / (h * tau0)) - 0.5 * px * h;
+        double t = tau1_guess;
+        if (!(std::isfinite(t) && t > lo && t < hi)) {
+            // Start from the Eyring Couette estimate with the mean viscosity.
+            double etam = 0.0;
+            for (int k = 0; k < nz; ++k) etam += eta[k] / nz;
+            t = tau0 * std::asinh(etam * (u2 - u1) / (h * tau0)) - 0.5 * px * h;
+        }
         for (int it = 0; it < 100; ++it) {
             double dg;
             const double v = g(t, dg);
@@ -99,6 +122,15 @@ CrossFilm cross_film(double p, double h, double px, const double* T, int nz, dou
     return c;
 }
 
+}  // namespace
+
+CrossFilm cross_film(double p, double h, double px, const double* T, int nz, double u1, double u2, const Fluid& f,
+                     bool eyring, double* u_out, double* heat_out) {
+    thread_local FilmLayers layers;
+    layers.at(p, T, nz, f);
+    return cross_film_layers(layers, h, px, nz, u1, u2, f, eyring, u_out, heat_out);
+}
+
 namespace {
 /// Poiseuille coefficient rho h^3 / (12 eta) of the isothermal Newtonian film [m^3/(Pa s)], rho in rho0.
 double isothermal_poiseuille(const Fluid& f, double p, double h) {
@@ -108,15 +140,18 @@ double isothermal_poiseuille(const Fluid& f, double p, double h) {
 
 void moving_source_temperature(const double* q, int nx, double dx, double u, const tribology::Solid& s, double* rise) {
     const double c = 1.0 / std::sqrt(3.14159265358979323846 * s.density_kg_m3 * s.heat_capacity_J_kgK * s.conductivity_W_mK * u);
+    // Exact integral of (x_i - x')^-1/2 over the cell [x_m - dx/2, x_m + dx/2] (clipped at x_i): it depends
+    // on i - m only, so it is tabulated once per call (the sum is then a plain convolution).
+    thread_local std::vector<double> kernel;
+    kernel.resize(nx);
+    for (int d = 0; d < nx; ++d) {
+        const double hi = d * dx + 0.5 * dx;
+        const double lo = std::max(d * dx - 0.5 * dx, 0.0);
+        kernel[d] = 2.0 * (std::sqrt(hi) - std::sqrt(lo));
+    }
     for (int i = 0; i < nx; ++i) {
         double sum = 0.0;
-        for (int m = 0; m <= i; ++m) {
-            if (q[m] == 0.0) continue;
-            // Exact integral of (x_i - x')^-1/2 over the cell [x_m - dx/2, x_m + dx/2] (clipped at x_i).
-            const double hi = (i - m) * dx + 0.5 * dx;
-            const double lo = std::max((i - m) * dx - 0.5 * dx, 0.0);
-            sum += q[m] * 2.0 * (std::sqrt(hi) - std::sqrt(lo));
-        }
+        for (int m = 0; m <= i; ++m) sum += q[m] * kernel[i - m];
         rise[i] = c * sum;
     }
 }
@@ -142,6 +177,7 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
         L.factor_P.assign(n, 0.0);
     }
     thread_local std::vector<double> u, heat;
+    thread_local FilmLayers layers, layers_p2;
     u.resize(nz);
     heat.resize(nz);
     const double ph = sc.hertz_pressure_Pa, hs = sc.film_scale_m(), dx = L.h * sc.length_m;
@@ -152,7 +188,8 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
             const double h = std::max(L.H[k], 1e-6) * hs;
             const double p = std::max(L.P[k], 0.0) * ph;
             const double px = (i > 0 && i < nx - 1) ? (L.P[k + 1] - L.P[k - 1]) * ph / (2.0 * dx) : 0.0;
-            const CrossFilm c = cross_film(p, h, px, &st.T[k * nz], nz, u1, u2, f, th.non_newtonian, u.data(), heat.data());
+            layers.at(p, &st.T[k * nz], nz, f);
+            const CrossFilm c = cross_film_layers(layers, h, px, nz, u1, u2, f, th.non_newtonian, u.data(), heat.data());
             const double rho_iso = density_ratio(f, p, f.temperature_K);
             const double eps_iso = isothermal_poiseuille(f, p, h);
             const double ef = c.eps / eps_iso, rf = c.couette / (h * um) / rho_iso;
@@ -164,7 +201,8 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
             double w = first ? 1.0 : relaxation;
             if (th.non_newtonian && px != 0.0) {
                 constexpr double step = 1e-2;
-                const CrossFilm c2 = cross_film(p, h, px * (1.0 + step), &st.T[k * nz], nz, u1, u2, f, true, nullptr, nullptr);
+                const CrossFilm c2 = cross_film_layers(layers, h, px * (1.0 + step), nz, u1, u2, f, true, nullptr, nullptr,
+                                                       c.tau1 - 0.5 * step * px * h);
                 const double exponent = 1.0 + std::log(c2.eps / c.eps) / std::log1p(step);
                 if (exponent * w > 1.0) w = 1.0 / exponent;
             }
@@ -181,7 +219,8 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
             if (th.non_newtonian && p > 0.0) {
                 constexpr double dP = 1e-3;
                 const double p2 = p + dP * ph;
-                const CrossFilm c2 = cross_film(p2, h, px, &st.T[k * nz], nz, u1, u2, f, true, nullptr, nullptr);
+                layers_p2.at(p2, &st.T[k * nz], nz, f);
+                const CrossFilm c2 = cross_film_layers(layers_p2, h, px, nz, u1, u2, f, true, nullptr, nullptr, c.tau1);
                 L.eps_factor_slope[k] = std::log(c2.eps / isothermal_poiseuille(f, p2, h) / ef) / dP;
             }
             L.rho_factor[k] *= std::pow(rf / L.rho_factor[k], w);
@@ -213,18 +252,27 @@ double layer_width(int z, int nz) { return (z == 0 || z == nz - 1 ? 0.5 : 1.0) /
 /// made, overshot the flux exponentially and its heat with it (thermal Ree-Eyring at 10 m/s, SRR 0.5-1.5:
 /// temperatures diverging at the exit constriction, docs/ehl.md); solved here by Newton on ln(flux) against
 /// ln(px), the slope from the last two iterates (>= 1: the flux grows at least linearly), bracketed, to 1e-4.
-double flux_controlled_gradient(double p, double h, double px0, double eps0, double eps_used, const double* T, int nz,
-                                double u1, double u2, const Fluid& f, bool eyring, double* u_out, double* heat_out) {
+/// `layers` are the node's (FilmLayers::at), `tau1` the surface stress at px0 (the Newton start of the first
+/// cross-film solve; each later one starts from the last, shifted by the change of px h / 2).
+double flux_controlled_gradient(const FilmLayers& layers, double h, double px0, double eps0, double eps_used, double tau1,
+                                int nz, double u1, double u2, const Fluid& f, bool eyring, double* u_out, double* heat_out) {
     double ls = std::log(eps_used / eps0);  // px = exp(ls) px0; the Newtonian answer, the start for Ree-Eyring
     if (!eyring || px0 == 0.0) {
-        cross_film(p, h, std::exp(ls) * px0, T, nz, u1, u2, f, eyring, u_out, heat_out);
+        cross_film_layers(layers, h, std::exp(ls) * px0, nz, u1, u2, f, eyring, u_out, heat_out);
         return std::exp(ls) * px0;
     }
+    double px_last = px0;
+    auto solve = [&](double px) {
+        const CrossFilm c = cross_film_layers(layers, h, px, nz, u1, u2, f, true, u_out, heat_out, tau1 - 0.5 * (px - px_last) * h);
+        tau1 = c.tau1;
+        px_last = px;
+        return c;
+    };
     const double target = std::log(eps_used);  // ln(flux / px0) wanted: ln(eps(exp(ls) px0)) + ls
     double ls_prev = 0.0, g_prev = std::log(eps0) - target;  // the state at ls = 0 (px0)
     double lo = g_prev > 0.0 ? -INFINITY : 0.0, hi = g_prev > 0.0 ? 0.0 : INFINITY;  // bracket of ls
     for (int it = 0; it < 20; ++it) {
-        const double e = cross_film(p, h, std::exp(ls) * px0, T, nz, u1, u2, f, true, u_out, heat_out).eps;
+        const double e = solve(std::exp(ls) * px0).eps;
         const double g = std::log(e) + ls - target;
         if (!(e > 0.0) || std::abs(g) < 1e-4) break;
         (g > 0.0 ? hi : lo) = ls;
@@ -234,7 +282,7 @@ double flux_controlled_gradient(double p, double h, double px0, double eps0, dou
         ls_prev = ls;
         g_prev = g;
         ls = next;
-        if (it == 19) cross_film(p, h, std::exp(ls) * px0, T, nz, u1, u2, f, true, u_out, heat_out);
+        if (it == 19) solve(std::exp(ls) * px0);
     }
     return std::exp(ls) * px0;
 }
@@ -252,14 +300,15 @@ void row_flow(const Level& L, const Scales& sc, const Fluid& f, double u1, doubl
     r.h.resize(nx);
     r.px.resize(nx);
     r.p.resize(nx);
+    thread_local FilmLayers layers;
     for (int i = 0; i < nx; ++i) {
         const std::size_t k = L.idx(i, j);
         r.h[i] = std::max(L.H[k], 1e-6) * hs;
         const double p = std::max(L.P[k], 0.0) * ph;
         r.p[i] = p;
         r.px[i] = (i > 0 && i < nx - 1) ? (L.P[k + 1] - L.P[k - 1]) * ph / (2.0 * dx) : 0.0;
-        const double* T = &st.T[k * nz];
-        const CrossFilm c = cross_film(p, r.h[i], r.px[i], T, nz, u1, u2, f, eyring, &r.u[i * nz], &r.heat[i * nz]);
+        layers.at(p, &st.T[k * nz], nz, f);
+        const CrossFilm c = cross_film_layers(layers, r.h[i], r.px[i], nz, u1, u2, f, eyring, &r.u[i * nz], &r.heat[i * nz]);
         // Flux control: the pressure solution fixes the Poiseuille flux eps_used px (eps_used from the factors
         // it was solved with), not px itself. Holding px while the temperature lowers the viscosity would
         // raise the flow and its heat without bound (measured: 230 m/s at the exit constriction), so px is
@@ -269,11 +318,11 @@ void row_flow(const Level& L, const Scales& sc, const Fluid& f, double u1, doubl
         // away at the exit constriction (> 2000 K; SRR 0.2 still does); the circular SRR 0.5 film moves by 4e-4.
         if (c.eps > 0.0 && L.eps_factor.size() == L.size()) {
             const double used = L.eps_factor[k] * isothermal_poiseuille(f, p, r.h[i]);
-            r.px[i] = flux_controlled_gradient(p, r.h[i], r.px[i], c.eps, used, T, nz, u1, u2, f, eyring, &r.u[i * nz],
-                                               &r.heat[i * nz]);
+            r.px[i] = flux_controlled_gradient(layers, r.h[i], r.px[i], c.eps, used, c.tau1, nz, u1, u2, f, eyring,
+                                               &r.u[i * nz], &r.heat[i * nz]);
         }
         for (int z = 0; z < nz; ++z) {
-            r.rho[i * nz + z] = density_ratio(f, p, st.T[k * nz + z]);
+            r.rho[i * nz + z] = layers.rho[z];
             r.m[i * nz + z] = r.rho[i * nz + z] * r.u[i * nz + z] * r.h[i];
         }
     }

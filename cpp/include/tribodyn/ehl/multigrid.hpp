@@ -59,6 +59,12 @@ double minimum_film(const Level& L);
 /// Throws SolverError with the residual history on divergence or non-convergence.
 MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt);
 
+/// Warm start (warm_start.hpp): cycles the finest level, which already holds a start P and H00, to the same stop
+/// as the finest grid of solve_fmg, without the FMG ladder. Its algebraic stop compares the change per cycle with
+/// the given relative grid change (the cold solve's MultigridStats::grid_change_*, carried by the start state).
+MultigridStats solve_finest(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt,
+                            double grid_change_central, double grid_change_minimum);
+
 /// Runs `cycles` FAS cycles on the finest level (levels already solved by solve_fmg), appending to stats.
 /// A divergent cycle is undone and repeated with halved relaxation factors (written back to `opt`).
 void cycle_finest(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, SolverOptions& opt,

@@ -40,7 +40,14 @@ public:
     /// both floors is accepted when its two states differ by < 5 x `tolerance` and drift by < `tolerance`
     /// over two iterations (the multigrid's own limit cycle; docs/ehl.md). Thermal Ree-Eyring iterates
     /// isothermally until the films are within 10 x `tolerance`, then with the energy equation.
-    void start(double central, double minimum, const SolverOptions& cycle_options);
+    /// `warm`: the iteration continues from a warm-start state (restore()), so thermal Ree-Eyring does not begin
+    /// isothermally.
+    void start(double central, double minimum, const SolverOptions& cycle_options, bool warm = false);
+    /// Warm start: the temperatures and the factor relaxation of a converged state (warm_start.hpp).
+    void restore(ThermalState thermal, double relaxation) {
+        st_ = std::move(thermal);
+        relaxation_ = relaxation;
+    }
     bool converged(double central, double minimum, double pa_change, double tolerance, SolverOptions& cycle_options);
     /// Weight of the log-space relaxation of the generalized factors (update_generalized_factors).
     double relaxation() const { return relaxation_; }

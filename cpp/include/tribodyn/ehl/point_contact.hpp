@@ -6,6 +6,7 @@
 
 #include "tribodyn/ehl/multigrid.hpp"
 #include "tribodyn/ehl/problem.hpp"
+#include "tribodyn/ehl/warm_start.hpp"
 
 namespace tribodyn::ehl {
 
@@ -38,6 +39,7 @@ struct PointContactResult {
     Scales scales{};
     MultigridStats stats{};
     double solve_seconds = 0;
+    bool warm_started = false;             ///< started from a warm-start state (else the cold FMG start)
 };
 
 /// Solves the steady point contact. Throws InputError for bad input and SolverError (with the
@@ -45,9 +47,19 @@ struct PointContactResult {
 PointContactResult solve_point_contact(const PointContactInput& input, const GridOptions& grid = {},
                                        const SolverOptions& options = {});
 
+/// The same solve, started from `warm_start` when it is given and compatible (warm_start_compatible; else the
+/// cold start, result.warm_started false): no FMG ladder, the cycles and the outer iteration continue from the
+/// state, with the same stopping tests. `final_state` (may be null) receives the converged state, to warm-start
+/// a later solve of the same contact. Errors as above (a warm start that does not converge throws; the caller may
+/// retry cold, as NumericalPointContact does).
+PointContactResult solve_point_contact(const PointContactInput& input, const GridOptions& grid, const SolverOptions& options,
+                                       const PointContactState* warm_start, PointContactState* final_state);
+
 /// Building blocks shared with the transient solver (transient.hpp):
 /// Hertz pressure of the (rotated) input ellipse on a grid, scaled to the load.
 void hertz_guess(Level& L, const PointContactInput& in, const Scales& sc);
+/// Nijenbanning et al. central film estimate of the input [m] (the start of the film constant).
+double nijenbanning_estimate_m(const PointContactInput& in, const Scales& sc);
 /// Film constant giving the Nijenbanning et al. central film.
 void film_constant_guess(Level& L, const PointContactInput& in, const Scales& sc);
 /// Dimensional isothermal result fields from the finest grid (pressure, film, Couette-Eyring friction, films,

@@ -31,6 +31,8 @@ void validate(const Fluid& fluid);
 /// Roelands: eta = eta0 exp{(ln eta0 + 9.67)[-1 + (1 + p/p0)^z ((T - 138)/(T0 - 138))^-S0]}.
 /// Returns eta/eta0 (p clipped at 0 below).
 double viscosity_ratio(const Fluid& fluid, double pressure_Pa, double temperature_K);
+/// viscosity_ratio at one pressure for the n temperatures T[0..n) (the points across a film), into out[0..n).
+void viscosity_ratios(const Fluid& fluid, double pressure_Pa, const double* temperature_K, int n, double* out);
 
 /// Dowson-Higginson: rho/rho0 = (5.9e8 + 1.34 p)/(5.9e8 + p) (1 - D (T - T0)), or 1 if incompressible.
 double density_ratio(const Fluid& fluid, double pressure_Pa, double temperature_K);
