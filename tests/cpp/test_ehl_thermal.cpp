@@ -247,3 +247,24 @@ TEST(EhlMixed, GreenwoodTrippAsperityShare) {
     }
     EXPECT_GT(last_share, 1e-3);  // lambda ~ 1.1 at u_m = 0.5 m/s
 }
+
+TEST(EhlThermal, TwoThreadsInsideTheSolveGiveTheSerialResultBitForBit) {
+    // SolverOptions::threads splits the cross-film and energy updates by rows, which share nothing: the
+    // thermal Ree-Eyring result must not depend on the thread count at all (exact equality).
+    PointContactInput in = gear_like_case(0.5);
+    in.thermal = in.non_newtonian = true;
+    GridOptions g;
+    g.levels = 2;
+    SolverOptions two;
+    two.threads = 2;
+    const PointContactResult a = solve_point_contact(in, g), b = solve_point_contact(in, g, two);
+    EXPECT_EQ(a.central_film_m, b.central_film_m);
+    EXPECT_EQ(a.minimum_film_m, b.minimum_film_m);
+    EXPECT_EQ(a.friction_force_N, b.friction_force_N);
+    EXPECT_EQ(a.max_temperature_rise_K, b.max_temperature_rise_K);
+    EXPECT_EQ(a.temperature_mid_K, b.temperature_mid_K);
+    EXPECT_EQ(a.thermal_iterations, b.thermal_iterations);
+    SolverOptions bad;
+    bad.threads = 0;
+    EXPECT_THROW(solve_point_contact(in, g, bad), InputError);
+}

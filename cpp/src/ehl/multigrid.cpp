@@ -240,6 +240,14 @@ void converge_level(Context& c, int l, const DiscretisationReference& ref) {
     double best_residual = INFINITY, last_dc = 0.0, last_dm = 0.0;
     int backoffs = 0;
     c.top = l;
+    // Warm start: a divergent cycle goes back to the best state so far (lowest residual), not to the last one.
+    // Measured (cases/ehl_ball_on_disc.toml, M 201, 257 x 225, load +2 %): the point relaxation's residual grew
+    // 0.069 -> 0.073 -> 0.30 -> 0.60 over three accepted cycles before one diverged, and four halvings from the
+    // last state all diverged; the FMG finest grid of a cold solve does the same if cycled past its stop, and
+    // recovers with one halving from an earlier state.
+    const bool warm = ref.relative_central >= 0.0;
+    std::vector<double> best_P;
+    double best_H00 = F.H00;
     for (int k = 1; k <= max_cycles && !done; ++k) {
         const std::vector<double> P_save = F.P;
         const double H00_save = F.H00;
@@ -262,12 +270,16 @@ void converge_level(Context& c, int l, const DiscretisationReference& ref) {
             if (++backoffs > 4)
                 throw SolverError("EHL multigrid diverged on the " + std::to_string(F.nx) + "x" + std::to_string(F.ny) +
                                   " grid after lowering the relaxation factors 4 times; " + summarize(stats.history));
-            F.P = P_save;
-            F.H00 = H00_save;
+            F.P = warm && !best_P.empty() ? best_P : P_save;
+            F.H00 = warm && !best_P.empty() ? best_H00 : H00_save;
             update_film_and_coefficients(F, sc, fluid);
             halve_relaxation_factors(c.opt);
             --k;
             continue;
+        }
+        if (warm && r.residual < best_residual) {
+            best_P = F.P;
+            best_H00 = F.H00;
         }
         best_residual = std::min(best_residual, r.residual);
         if (l == nl - 1) stats.cycles_on_finest = k;

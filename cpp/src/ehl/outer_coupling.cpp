@@ -20,7 +20,8 @@ constexpr int kMaxEnergySweeps = 30;
 OuterCoupling::OuterCoupling(const PointContactInput& in, const SolverOptions& opt)
     : generalized_(in.thermal || in.non_newtonian),
       mixed_(in.mixed),
-      th_{in.thermal, in.non_newtonian, in.points_across_film, in.solid_1, in.solid_2} {
+      th_{in.thermal, in.non_newtonian, in.points_across_film, in.solid_1, in.solid_2, opt.threads} {
+    require(opt.threads >= 1 && opt.threads <= 64, "SolverOptions.threads: expected 1..64");
     if (mixed_) {
         require(opt.multigrid, "SolverOptions.multigrid: the mixed-lubrication solver needs multigrid = true");
         require(in.roughness.sigma_m > 0 && in.roughness.roughness_parameter > 0 && in.roughness.sigma_over_beta > 0,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "tribodyn/ehl/parallel_rows.hpp"
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
@@ -176,13 +177,13 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
         L.eps_factor_slope.assign(n, 0.0);
         L.factor_P.assign(n, 0.0);
     }
-    thread_local std::vector<double> u, heat;
-    thread_local FilmLayers layers, layers_p2;
-    u.resize(nz);
-    heat.resize(nz);
     const double ph = sc.hertz_pressure_Pa, hs = sc.film_scale_m(), dx = L.h * sc.length_m;
     const double um = 0.5 * (u1 + u2);
-    for (int j = 0; j < ny; ++j)
+    for_each_row(0, ny, th.threads, [&](int j, int) {  // the nodes are independent
+        thread_local std::vector<double> u, heat;
+        thread_local FilmLayers layers, layers_p2;
+        u.resize(nz);
+        heat.resize(nz);
         for (int i = 0; i < nx; ++i) {
             const std::size_t k = L.idx(i, j);
             const double h = std::max(L.H[k], 1e-6) * hs;
@@ -229,6 +230,7 @@ void update_generalized_factors(Level& L, const Scales& sc, const Fluid& f, doub
             for (int z = 1; z < nz; ++z) q += 0.5 * (heat[z - 1] + heat[z]) * h / (nz - 1);
             st.dissipation_W_m2[k] = q;
         }
+    });
 }
 
 namespace {
@@ -396,11 +398,25 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
     const double dx = L.h * sc.length_m;
     const double T0 = f.temperature_K, kf = f.conductivity_W_mK, dzeta = 1.0 / (nz - 1);
     const double rc0 = f.density_kg_m3 * f.heat_capacity_J_kgK;
-    RowFlow r;
-    std::vector<double> a(nz), b(nz), c(nz), d(nz);
-    std::vector<double> q1(nx), q2(nx), r1(nx), r2(nx), g1(nx, 0.0), g2(nx, 0.0);
-    double max_change = 0.0;
-    for (int j = 1; j < ny - 1; ++j) {
+    // Rows are independent (the convection runs along x, the side flow enters as a source): on th.threads
+    // threads with per-thread scratch, the same result for any thread count.
+    struct Scratch {
+        RowFlow r;
+        std::vector<double> a, b, c, d, q1, q2, r1, r2, g1, g2;
+        double max_change = 0.0;
+    };
+    std::vector<Scratch> scratch(static_cast<std::size_t>(std::max(th.threads, 1)));
+    for (Scratch& w : scratch) {
+        w.a.resize(nz), w.b.resize(nz), w.c.resize(nz), w.d.resize(nz);
+        w.q1.resize(nx), w.q2.resize(nx), w.r1.resize(nx), w.r2.resize(nx);
+        w.g1.assign(nx, 0.0), w.g2.assign(nx, 0.0);
+    }
+    for_each_row(1, ny - 1, th.threads, [&](int j, int t) {
+        Scratch& w = scratch[static_cast<std::size_t>(t)];
+        RowFlow& r = w.r;
+        std::vector<double>&a = w.a, &b = w.b, &c = w.c, &d = w.d, &q1 = w.q1, &q2 = w.q2, &r1 = w.r1, &r2 = w.r2,
+        &g1 = w.g1, &g2 = w.g2;
+        double& max_change = w.max_change;
         for (int outer = 0; outer < 3; ++outer) {
             row_flow(L, sc, f, u1, u2, th.non_newtonian, st, j, r);
             // Symmetric Gauss-Seidel in x: forward passes carry the entrained flow, backward ones the reverse
@@ -477,7 +493,9 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
                 st.surface_2_K[k] = 0.5 * (st.surface_2_K[k] + s2);
             }
         }
-    }
+    });
+    double max_change = 0.0;
+    for (const Scratch& w : scratch) max_change = std::max(max_change, w.max_change);
     for (std::size_t k = 0; k < L.size(); ++k) st.mid_K[k] = st.T[k * nz + nz / 2];
     for (std::size_t q = 0; q < st.T.size(); ++q)
         if (!std::isfinite(st.T[q]) || st.T[q] > 2000.0) {

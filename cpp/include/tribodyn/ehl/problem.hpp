@@ -123,6 +123,10 @@ struct SolverOptions {
     double residual_fraction = 1.0;
     int max_thermal_iterations = 40;   ///< outer iterations of temperature / rheology / pressure
     double thermal_tolerance = 1e-3;   ///< outer iterations stop when the estimated error left in the central and minimum film (change x contraction) is below this fraction of them
+    /// Threads inside one solve for the thermal / non-Newtonian updates (cross-film integrals, energy equation;
+    /// ~80 % of a thermal solve): rows on separate threads, the result bit-identical for any count. 1: serial
+    /// (the default; the engine's path evaluation already runs positions on several threads).
+    int threads = 1;
     int max_single_grid_sweeps = 200000;
     double single_grid_tolerance = 1e-6;  ///< single grid: stop when the relative central-film change per 100 sweeps is below
 };

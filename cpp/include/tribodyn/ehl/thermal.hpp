@@ -20,6 +20,7 @@ struct ThermalInput {
     bool non_newtonian = true;        ///< Ree-Eyring effective viscosity (else Newtonian)
     int points_across_film = 7;       ///< nz >= 3
     tribology::Solid solid_1{}, solid_2{};
+    int threads = 1;                  ///< threads of the cross-film and energy updates (SolverOptions::threads)
 };
 
 /// Temperature and shear fields on the finest grid (dimensional).
