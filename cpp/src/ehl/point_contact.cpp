@@ -109,9 +109,12 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
 
 namespace {
 
+/// A warm start's cycles begin this many times less damped than the state's ended (capped at the options').
+constexpr double kWarmDampingRelease = 2.0;
+
 /// The converged state of the finest grid for a later warm start (warm_start.hpp).
 void save_state(const Level& F, const Scales& sc, const PointContactInput& in, const OuterCoupling& outer,
-                const PointContactResult& res, PointContactState& s) {
+                double cycle_damping, const PointContactResult& res, PointContactState& s) {
     s = PointContactState{};
     s.input = in;
     s.input.profile = SurfaceProfile{};  // the profile is the input's, not part of the state
@@ -136,6 +139,7 @@ void save_state(const Level& F, const Scales& sc, const PointContactInput& in, c
     s.thermal.surface_2_K = t.surface_2_K;
     s.thermal.mid_K = t.mid_K;
     s.outer_relaxation = outer.relaxation();
+    s.cycle_damping = cycle_damping;
     s.grid_change_central = res.stats.grid_change_central;
     s.grid_change_minimum = res.stats.grid_change_minimum;
 }
@@ -167,11 +171,19 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
         apply_warm_start(w, *fine, sc, in, thermal);
         if (outer.active()) {
             // The outer iteration continues from the state's factors, temperatures and factor relaxation; the
-            // isothermal cycles of the cold start (the FMG pass) are skipped. The cycles start from the options'
-            // relaxation factors, not from the damped ones the state's iteration ended with: measured
-            // (benchmarks/ehl/bench_ehl_warm_start.cpp, thermal Ree-Eyring 129^2, load +2 %), the damped ones
-            // took 12 finest-grid cycles (residual falling 0.77 per cycle), the undamped ones 6.
+            // isothermal cycles of the cold start (the FMG pass) are skipped. The cycles start one halving less
+            // damped than the state's iteration ended (its damping, OuterCoupling::converged). Measured: with the
+            // options' undamped factors the double-helical ring-planet root (mixed, 257 x 369, load +2 %; the
+            // state ended at 1/8) oscillated (minimum film x30 in the first outer iteration, damped again
+            // from there: 19 outer iterations against 26 cold); with the state's own damping the thermal
+            // Ree-Eyring 129^2 case (load +2 %) took 12 finest-grid cycles instead of 6 (residual falling
+            // 0.77 per cycle).
             outer.restore(std::move(thermal), w.outer_relaxation);
+            const double damping = std::min(1.0, kWarmDampingRelease * w.cycle_damping);
+            outer_opt.omega_gauss_seidel *= damping;
+            outer_opt.omega_jacobi *= damping;
+            outer_opt.line_omega_gauss_seidel *= damping;
+            outer_opt.line_omega_jacobi *= damping;
             res.stats.grid_change_central = w.grid_change_central;
             res.stats.grid_change_minimum = w.grid_change_minimum;
         } else {
@@ -248,7 +260,7 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     if (!(res.minimum_film_m > 0))
         throw SolverError("EHL solution has a non-positive film (" + std::to_string(res.minimum_film_m) +
                           " m): the contact is outside the full-film range of this solver; " + summarize(res.stats.history));
-    if (final_state) save_state(*fine, sc, in, outer, res, *final_state);
+    if (final_state) save_state(*fine, sc, in, outer, outer_opt.omega_gauss_seidel / opt.omega_gauss_seidel, res, *final_state);
     outer.fill_result(*fine, sc, in, res);
     res.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;

@@ -8,8 +8,8 @@
 // and a bilinear interpolation otherwise; the pressure P = p / p_h then carries the new load, and the film
 // constant is shifted so that the central film starts at the old film scaled by the ratio of the Nijenbanning
 // estimates of the two conditions. The solve then starts on the finest grid (no FMG ladder), with the old
-// temperatures, correction factors, asperity pressure and factor relaxation of the outer iteration, and stops on the same tests
-// as a cold solve (docs/ehl.md "Warm start").
+// temperatures, correction factors, asperity pressure and the outer iteration's damping (released by one
+// halving), and stops on the same tests as a cold solve (docs/ehl.md "Warm start").
 #include <vector>
 
 #include "tribodyn/ehl/grid.hpp"
@@ -30,6 +30,8 @@ struct PointContactState {
     double central_film_m = 0;
     ThermalState thermal;         ///< temperatures (thermal only; empty otherwise)
     double outer_relaxation = 0.5;  ///< relaxation of the generalized factors the outer iteration ended with
+    /// Relaxation factors of the cycles the outer iteration ended with, over the options' (its damping, 2^-n).
+    double cycle_damping = 1.0;
     /// The cold solve's grid change (film change from the next coarser FMG grid, relative): the warm solve has
     /// no coarser grid, so its algebraic stop (SolverOptions::algebraic_fraction) uses this estimate.
     double grid_change_central = 0, grid_change_minimum = 0;
