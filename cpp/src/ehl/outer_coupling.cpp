@@ -107,8 +107,12 @@ bool OuterCoupling::converged(double central, double minimum, double pa_change, 
     // outer iteration at 10 m/s (SRR 0.1-1). It is switched on once the isothermal films are within 10x the
     // tolerance, and the iteration continues from there.
     const double tol = isothermal_start_ ? 10.0 * tolerance : tolerance;
+    // The isothermal start ends on the films alone: the asperity pressure (relaxed 1/2) settles in the thermal
+    // phase, which tests it (the double-helical sun-planet contact, asperity share ~1e-3: the films were within
+    // 10 x the tolerance after 3 isothermal outer iterations, the asperity pressure after 8).
     bool done = error(dc, iterations_ > 1 ? last_dc_ : 0.0) < tol * std::abs(central) &&
-                error(dm, iterations_ > 1 ? last_dm_ : 0.0) < tol * std::abs(minimum) && pa_change <= tol;
+                error(dm, iterations_ > 1 ? last_dm_ : 0.0) < tol * std::abs(minimum) &&
+                (isothermal_start_ || pa_change <= tol);
     // A period-2 cycle that the damping at its floors does not remove is the multigrid's own limit cycle
     // (measured: isothermal SRR 1.5 at 2 m/s and thermal SRR 1 at 2 m/s repeat two states to 6 digits,
     // hc +-0.23 % and +-0.13 %, with w = 1/16 and omega = 0.075). Accepted when the two states differ by

@@ -33,7 +33,7 @@ void hertz_guess(Level& L, const PointContactInput& in, const Scales& sc) {
         for (double& p : L.P) p *= sc.load / integral;
 }
 
-/// Film constant giving a central film equal to the Nijenbanning et al. estimate.
+/// Nijenbanning et al. central film of the input (shared by the cold start and the warm start's film shift).
 double nijenbanning_estimate_m(const PointContactInput& in, const Scales& sc) {
     const double rs = 1.0 / gap_curvature(in.radius_x_m, in.radius_y_m, in.entrainment_angle_rad).yy;  // across the entrainment
     return tribology::nijenbanning_central_film_m(in.load_N, 2.0 * sc.mean_speed_m_s, in.fluid.viscosity_Pa_s,
@@ -41,6 +41,7 @@ double nijenbanning_estimate_m(const PointContactInput& in, const Scales& sc) {
                                                   sc.radius_m, rs);
 }
 
+/// Film constant giving a central film equal to the Nijenbanning et al. estimate.
 void film_constant_guess(Level& L, const PointContactInput& in, const Scales& sc) {
     L.H00 = 0.0;
     update_film_and_coefficients(L, sc, in.fluid);
