@@ -67,8 +67,13 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
         F.load_rhs = total_load;
         return 0.0;
     }
-    // Asperities carry part of the load (held fixed during the cycles, relaxed by 1/2).
-    const double change = update_asperity_pressure(F, sc, in.roughness, in.reduced_modulus_Pa, 0.5);
+    // Asperities carry part of the load (held fixed during the cycles, relaxed by 1/2). A warm start's first
+    // update takes the Greenwood-Tripp pressure of its film in full: that film is near the converged one, and
+    // the relaxed start from the neighbour's asperity pressure contracted by only ~0.6 per outer iteration
+    // after the films had settled (the double-helical ring-planet root, load +2 %: 9 outer iterations, the
+    // films settled in 2).
+    const double relax = warm_ && iterations_ == 0 ? 1.0 : 0.5;
+    const double change = update_asperity_pressure(F, sc, in.roughness, in.reduced_modulus_Pa, relax);
     double pa_sum = 0.0, pa_max = 0.0;
     for (double v : F.Pa) {
         pa_sum += v;
@@ -85,6 +90,7 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
 void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options, bool warm) {
     omega_floor_ = cycle_options.omega_gauss_seidel / 8.0;
     isothermal_start_ = th_.thermal && th_.non_newtonian && !warm;
+    warm_ = warm;
     prev_c_ = central;
     prev_m_ = minimum;
     last_dc_ = last_dm_ = 0.0;

@@ -76,6 +76,7 @@ private:
     double omega_floor_ = 0;  ///< lowest Gauss-Seidel factor the oscillation control may set
     bool isothermal_start_ = false;  ///< thermal Ree-Eyring: energy equation held off until the Eyring films settle
     int iterations_ = 0;
+    bool warm_ = false;  ///< started from a warm-start state (start())
 };
 
 }  // namespace tribodyn::ehl
