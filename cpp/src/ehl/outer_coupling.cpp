@@ -10,11 +10,18 @@
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
+namespace {
+// The energy equation's iteration within one outer update (see OuterCoupling::update).
+constexpr double kEnergyToleranceK = 0.01;       ///< largest temperature change of the last sweep [K]
+constexpr double kEnergyRelativeTolerance = 0.01;  ///< ... or this fraction of the first sweep's change
+constexpr int kMaxEnergySweeps = 30;
+}  // namespace
 
 OuterCoupling::OuterCoupling(const PointContactInput& in, const SolverOptions& opt)
     : generalized_(in.thermal || in.non_newtonian),
       mixed_(in.mixed),
-      th_{in.thermal, in.non_newtonian, in.points_across_film, in.solid_1, in.solid_2} {
+      th_{in.thermal, in.non_newtonian, in.points_across_film, in.solid_1, in.solid_2, opt.threads} {
+    require(opt.threads >= 1 && opt.threads <= 64, "SolverOptions.threads: expected 1..64");
     if (mixed_) {
         require(opt.multigrid, "SolverOptions.multigrid: the mixed-lubrication solver needs multigrid = true");
         require(in.roughness.sigma_m > 0 && in.roughness.roughness_parameter > 0 && in.roughness.sigma_over_beta > 0,
@@ -35,10 +42,18 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
     if (generalized_) {
         update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
         if (in.thermal && !isothermal_start_) {
-            // The energy equation is converged for the current pressure and film (to 0.01 K, at most 30
-            // sweeps): stopping early left the outer iteration to judge convergence on a lagging temperature.
-            for (int sweep = 0; sweep < 30; ++sweep)
-                if (update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_) < 0.01) break;
+            // The energy equation is converged for the current pressure and film (at most 30 sweeps): stopping
+            // after a fixed few left the outer iteration to judge convergence on a lagging temperature. To 0.01 K,
+            // or to 1 % of the first sweep's change when that is larger (how far the new P and H move the
+            // temperature, which the next outer iteration moves again): measured on the thermal Ree-Eyring
+            // 129^2 case (benchmarks/ehl/bench_ehl_thermal_eyring.cpp) 14 instead of 24 sweeps, film +2.4e-5,
+            // temperature rise +3e-5 relative, the same outer iterations.
+            double tolerance_K = kEnergyToleranceK;
+            for (int sweep = 0; sweep < kMaxEnergySweeps; ++sweep) {
+                const double dT = update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_);
+                if (sweep == 0) tolerance_K = std::max(kEnergyToleranceK, kEnergyRelativeTolerance * dT);
+                if (dT < tolerance_K) break;
+            }
             update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
         }
         for (std::size_t l = levels.size() - 1; l > 0; --l) {
@@ -52,8 +67,13 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
         F.load_rhs = total_load;
         return 0.0;
     }
-    // Asperities carry part of the load (held fixed during the cycles, relaxed by 1/2).
-    const double change = update_asperity_pressure(F, sc, in.roughness, in.reduced_modulus_Pa, 0.5);
+    // Asperities carry part of the load (held fixed during the cycles, relaxed by 1/2). A warm start's first
+    // update takes the Greenwood-Tripp pressure of its film in full: that film is near the converged one, and
+    // the relaxed start from the neighbour's asperity pressure contracted by only ~0.6 per outer iteration
+    // after the films had settled (the double-helical ring-planet root, load +2 %: 9 outer iterations, the
+    // films settled in 2).
+    const double relax = warm_ && iterations_ == 0 ? 1.0 : 0.5;
+    const double change = update_asperity_pressure(F, sc, in.roughness, in.reduced_modulus_Pa, relax);
     double pa_sum = 0.0, pa_max = 0.0;
     for (double v : F.Pa) {
         pa_sum += v;
@@ -67,9 +87,10 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
     return pa_max > 0.0 ? change / pa_max : 0.0;
 }
 
-void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options) {
+void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options, bool warm) {
     omega_floor_ = cycle_options.omega_gauss_seidel / 8.0;
-    isothermal_start_ = th_.thermal && th_.non_newtonian;
+    isothermal_start_ = th_.thermal && th_.non_newtonian && !warm;
+    warm_ = warm;
     prev_c_ = central;
     prev_m_ = minimum;
     last_dc_ = last_dm_ = 0.0;
@@ -92,8 +113,12 @@ bool OuterCoupling::converged(double central, double minimum, double pa_change, 
     // outer iteration at 10 m/s (SRR 0.1-1). It is switched on once the isothermal films are within 10x the
     // tolerance, and the iteration continues from there.
     const double tol = isothermal_start_ ? 10.0 * tolerance : tolerance;
+    // The isothermal start ends on the films alone: the asperity pressure (relaxed 1/2) settles in the thermal
+    // phase, which tests it (the double-helical sun-planet contact, asperity share ~1e-3: the films were within
+    // 10 x the tolerance after 3 isothermal outer iterations, the asperity pressure after 8).
     bool done = error(dc, iterations_ > 1 ? last_dc_ : 0.0) < tol * std::abs(central) &&
-                error(dm, iterations_ > 1 ? last_dm_ : 0.0) < tol * std::abs(minimum) && pa_change <= tol;
+                error(dm, iterations_ > 1 ? last_dm_ : 0.0) < tol * std::abs(minimum) &&
+                (isothermal_start_ || pa_change <= tol);
     // A period-2 cycle that the damping at its floors does not remove is the multigrid's own limit cycle
     // (measured: isothermal SRR 1.5 at 2 m/s and thermal SRR 1 at 2 m/s repeat two states to 6 digits,
     // hc +-0.23 % and +-0.13 %, with w = 1/16 and omega = 0.075). Accepted when the two states differ by

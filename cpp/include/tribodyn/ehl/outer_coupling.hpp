@@ -40,7 +40,14 @@ public:
     /// both floors is accepted when its two states differ by < 5 x `tolerance` and drift by < `tolerance`
     /// over two iterations (the multigrid's own limit cycle; docs/ehl.md). Thermal Ree-Eyring iterates
     /// isothermally until the films are within 10 x `tolerance`, then with the energy equation.
-    void start(double central, double minimum, const SolverOptions& cycle_options);
+    /// `warm`: the iteration continues from a warm-start state (restore()), so thermal Ree-Eyring does not begin
+    /// isothermally.
+    void start(double central, double minimum, const SolverOptions& cycle_options, bool warm = false);
+    /// Warm start: the temperatures and the factor relaxation of a converged state (warm_start.hpp).
+    void restore(ThermalState thermal, double relaxation) {
+        st_ = std::move(thermal);
+        relaxation_ = relaxation;
+    }
     bool converged(double central, double minimum, double pa_change, double tolerance, SolverOptions& cycle_options);
     /// Weight of the log-space relaxation of the generalized factors (update_generalized_factors).
     double relaxation() const { return relaxation_; }
@@ -69,6 +76,7 @@ private:
     double omega_floor_ = 0;  ///< lowest Gauss-Seidel factor the oscillation control may set
     bool isothermal_start_ = false;  ///< thermal Ree-Eyring: energy equation held off until the Eyring films settle
     int iterations_ = 0;
+    bool warm_ = false;  ///< started from a warm-start state (start())
 };
 
 }  // namespace tribodyn::ehl
