@@ -145,18 +145,30 @@ def _campbell(ds, outdir):
 
 def _maps(ds, outdir):
     names = [v for v in ("map_pressure", "map_film", "map_temperature_mid") if v in ds]
-    fig, axes = _fig(1, len(names), (5 * len(names), 4))
+    fig, axes = _fig(1, len(names), (5 * len(names), 4.6))
     axes = np.atleast_1d(axes)
-    scale = {"map_pressure": (1e-9, "pressure [GPa]"), "map_film": (1e6, "film [µm]"),
-             "map_temperature_mid": (1.0, "mid-film temperature [K]")}
+    # The solver's coordinates are x / a, y / a (a the Hertz half-width along x): drawn in mm.
+    a_mm = ds.attrs.get("map_hertz_half_width_x", float("nan")) * 1e3
+    hc = ds.attrs.get("map_central_film", float(ds.map_film.min()) if "map_film" in ds else 1.0)
+    hmin = ds.attrs.get("map_minimum_film", 0.5 * hc)
+    scale = {"map_pressure": (1e-9, "pressure [GPa]", None),
+             # the gap grows to mm at the domain's corners: the colours span the film inside the contact
+             "map_film": (1e6, "film [µm] (clipped at 1.6 × central)", (0.9 * hmin * 1e6, 1.6 * hc * 1e6)),
+             "map_temperature_mid": (1.0, "mid-film temperature [K]", None)}
     for ax, v in zip(axes, names):
-        k, label = scale[v]
-        im = ax.pcolormesh(ds.map_x * 1e3, ds.map_y * 1e3, ds[v] * k, shading="auto")
-        fig.colorbar(im, ax=ax, label=label)
-        ax.set_xlabel("x [mm]")
+        k, label, limits = scale[v]
+        vmin, vmax = limits if limits else (None, None)
+        im = ax.pcolormesh(ds.map_x * a_mm, ds.map_y * a_mm, ds[v] * k, shading="auto", vmin=vmin, vmax=vmax)
+        fig.colorbar(im, ax=ax, label=label, extend="max" if limits else "neither")
+        ax.set_xlabel("x along the entrainment [mm]")
         ax.set_ylabel("y [mm]")
         ax.set_aspect("equal")
-    fig.suptitle(f"Most loaded contact ({ds.attrs.get('map_mesh_type', '')}, {ds.attrs.get('map_load_N', 0):.0f} N)")
+    grid = ds.attrs.get("map_grid", "")
+    change = ds.attrs.get("map_grid_change_central")
+    note = f"; {grid} grid, central film {hc * 1e9:.0f} nm" + (
+        f" (change from the next coarser grid {change:.0%})" if change is not None else "")
+    fig.suptitle(f"Most loaded contact ({ds.attrs.get('map_mesh_type', '').replace('_', '–')}, "
+                 f"{ds.attrs.get('map_load_N', 0):.0f} N{note})")
     return _save(fig, outdir, "dh_contact_maps.png")
 
 
@@ -171,8 +183,11 @@ def _numerical_vs_analytical(ds, outdir):
             x = ds[f"{t}_position"].values * 1e3
             numerical = ds[f"{t}_numerical_{var}"] if f"{t}_numerical_{var}" in ds else ds[f"{t}_{var}"]
             ax.plot(x, numerical * k, "o-", color=colour, label=f"{name}, numerical EHL")
-            ax.plot(x, ds[f"{t}_analytical_{var}"] * k, "s--", color=colour, mfc="none",
-                    label=f"{name}, analytical")
+            analytical = ds[f"{t}_analytical_{var}"]
+            if bool(np.isfinite(analytical).any()):
+                ax.plot(x, analytical * k, "s--", color=colour, mfc="none", label=f"{name}, analytical")
+            else:
+                ax.set_title("numerical only (the analytical model has no temperature)", fontsize=9)
         ax.set_xlabel("position on the path of contact [mm]")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
