@@ -20,10 +20,9 @@ import numpy as np
 import tribodyn
 from tribodyn.case_edit import edit_text
 from tribodyn.double_helical import build, contacts, couple, parse_data
-from tribodyn.double_helical.model import MESH_TYPES
 from tribodyn.double_helical.plots import plot_all
 from tribodyn.double_helical.run import contact_maps, study_attributes
-from tribodyn.double_helical.studies import coupled_point_dataset
+from tribodyn.double_helical.studies import analytical_comparison, coupled_point_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -50,17 +49,7 @@ def main():
     point = couple(data, build(data), contact, progress=tick, threads=args.threads)
     ds = coupled_point_dataset(data, point, prefix="nominal")
     # The analytical model at the same final loads and conditions: the numerical / analytical comparison.
-    analytical = contacts.contact_model(data, "analytical")
-    for n, _, _ in MESH_TYPES:
-        res = contacts.evaluate(analytical, point.conditions[n], point.x[n], threads=args.threads)
-        pos = f"{n}_position"
-        for key, out in (("central_film_m", "central_film"), ("minimum_film_m", "minimum_film"),
-                         ("friction_coefficient", "friction_coefficient"),
-                         ("max_temperature_rise_K", "flash_temperature")):
-            ds[f"{n}_analytical_{out}"] = ((pos,), res[key].values, res[key].attrs)
-        numerical = point.contacts[n]
-        ds[f"{n}_numerical_friction_coefficient"] = ((pos,), numerical.friction_coefficient.values,
-                                                    numerical.friction_coefficient.attrs)
+    ds = ds.merge(analytical_comparison(data, point, threads=args.threads))
     maps = contact_maps(data, point)
     ds = ds.merge(maps, combine_attrs="no_conflicts")
     ds.attrs.update(study_attributes(data))

@@ -157,3 +157,25 @@ def test_the_history_records_how_far_the_friction_is_from_the_models(coupled):
     changes = [h["friction_change"] for h in point.history]
     assert np.all(np.isfinite(changes))
     assert changes[-1] < 0.05, changes
+
+
+def test_numerical_point_figures_show_the_comparison_and_the_maps(data, coupled, tmp_path):
+    # What scripts/run_double_helical_numerical.py writes, on the reduced data: the coupled point, the analytical
+    # model at its final loads, the maps of the most loaded contact (coordinates x/a in the solver's frame).
+    from tribodyn.double_helical.plots import plot_all
+    from tribodyn.double_helical.run import contact_maps
+    from tribodyn.double_helical.studies import analytical_comparison, coupled_point_dataset
+
+    _, point = coupled
+    ds = coupled_point_dataset(data, point, prefix="nominal").merge(analytical_comparison(data, point))
+    maps = contact_maps(data, point)
+    ds = ds.merge(maps)
+    ds.attrs.update(maps.attrs)
+    # the analytical friction at the same loads is the model's own: not the numerical one the run used
+    for n in ("sun_planet", "ring_planet"):
+        assert not np.allclose(ds[f"{n}_analytical_friction_coefficient"], ds[f"{n}_numerical_friction_coefficient"])
+    assert ds.attrs["map_grid"] and 0 < ds.attrs["map_central_film"] < 1e-5
+    names = {Path(p).name for p in plot_all(ds, tmp_path)}
+    assert {"dh_contact_maps.png", "dh_numerical_vs_analytical.png", "dh_convergence.png"} <= names
+    for name in names:
+        assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

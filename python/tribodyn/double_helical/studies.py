@@ -115,6 +115,27 @@ def coupled_point_dataset(data, point, prefix="point"):
     return ds
 
 
+def analytical_comparison(data, point, threads: int = 0):
+    """The analytical contact model at a coupled point's final loads and conditions, beside the point's own
+    (numerical) results: {mesh}_analytical_{central_film, minimum_film, friction_coefficient, flash_temperature}
+    and {mesh}_numerical_friction_coefficient along each path (the friction the model returned at those loads,
+    where {mesh}_friction_coefficient is the relaxed one the last run used)."""
+    import xarray as xr
+
+    analytical = contacts.contact_model(data, "analytical")
+    vars_ = {}
+    for n, _, _ in MESH_TYPES:
+        pos = f"{n}_position"
+        res = contacts.evaluate(analytical, point.conditions[n], point.x[n], threads=threads)
+        for key, out in (("central_film_m", "central_film"), ("minimum_film_m", "minimum_film"),
+                         ("friction_coefficient", "friction_coefficient"),
+                         ("max_temperature_rise_K", "flash_temperature")):
+            vars_[f"{n}_analytical_{out}"] = ((pos,), res[key].values, res[key].attrs)
+        own = point.contacts[n].friction_coefficient
+        vars_[f"{n}_numerical_friction_coefficient"] = ((pos,), own.values, own.attrs)
+    return xr.Dataset(vars_, coords={f"{n}_position": point.x[n] for n, _, _ in MESH_TYPES})
+
+
 def wear_study(data, kind, progress=None):
     """Wear depth of every flank along its path after each update step and the amplitudes through the
     wear stages, at the nominal operating point."""
