@@ -48,11 +48,13 @@ if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
   cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
   chroot "$root" update-ca-certificates >/dev/null 2>&1 || true
 fi
-mount -t proc proc "$root/proc"
-mount -t sysfs sys "$root/sys"
-mount --bind /dev "$root/dev"
-mount --bind /dev/pts "$root/dev/pts"
-mount -t tmpfs -o mode=1777 tmpfs "$root/dev/shm"   # POSIX semaphores of the process pool, for any user
+# A machine that cannot mount inside the root (an unprivileged container) cannot use it: 125, like no root.
+mounted() { "$@" || { echo "fresh_debian: cannot '$*' in the root" >&2; exit 125; }; }
+mounted mount -t proc proc "$root/proc"
+mounted mount -t sysfs sys "$root/sys"
+mounted mount --bind /dev "$root/dev"
+mounted mount --bind /dev/pts "$root/dev/pts"
+mounted mount -t tmpfs -o mode=1777 tmpfs "$root/dev/shm"   # POSIX semaphores of the process pool, for any user
 
 in_root() { chroot "$root" /usr/bin/env -i LANG=C.UTF-8 TERM="${TERM:-dumb}" \
               PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "$@"; }
