@@ -45,8 +45,10 @@ def _targets():
 
         try:
             parse_data(text, source)
-        except tribodyn.InputError as e:
-            assert str(e).strip(), f"{source}: empty message"
+        except tribodyn.InputError as e:  # the same message rule as the case files'
+            message = str(e).strip()
+            assert message, f"{source}: empty message"
+            replay._problem_lines_are_well_formed(message.splitlines(), source, message)
 
     for p in (ROOT / "cases" / "data" / "double_helical_planetary.toml", ROOT / "tests" / "data" / "double_helical_short.toml"):
         out.append((p, p.read_text(), data_accepts_or_input_error))

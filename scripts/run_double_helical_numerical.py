@@ -53,7 +53,6 @@ def main():
     maps = contact_maps(data, point)
     ds = ds.merge(maps, combine_attrs="no_conflicts")
     ds.attrs.update(study_attributes(data))
-    ds.attrs.update(maps.attrs)
     ds.attrs["wall_time_s"] = time.perf_counter() - started
     ds.attrs["contact_threads"] = args.threads
     # Warm starts of the contact solves (each from the same position's converged state of the last iteration).

@@ -225,10 +225,9 @@ DoubleHelicalPoint couple_double_helical_point(const DoubleHelicalCase& c, Doubl
         const bool from_model = !(analytical_start && (k == 1 || (k == 2 && start_model != contact)));
         if (fixed_mu || (residual < t.load_tolerance && from_model)) return p;
         previous = p.q_mean_N_m;
-        // No relaxation towards a start guess: the first friction from the analytical start, and the first
-        // from the contact model itself when the start came from another model, are taken whole.
-        const bool first_from_model = analytical_start && k == (start_model == contact ? 1 : 2);
-        const double omega = (analytical_start && k == 1) || first_from_model ? 1.0 : t.relaxation;
+        // No relaxation towards a start guess: while the run's friction was not the model's own (the analytical
+        // start, and the first friction from the model after another model's guess) the new one is taken whole.
+        const double omega = from_model ? t.relaxation : 1.0;
         for (auto type : kTypes) {
             const int i = int(type);
             std::vector<double> dT(p.x_m[i].size());

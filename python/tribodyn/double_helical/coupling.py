@@ -122,10 +122,9 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
         if fixed_mu is not None or (residual < tol and from_model):
             return point
         previous = q
-        # No relaxation towards a start guess: the first friction from the analytical start, and the first
-        # from the contact model itself when the start came from another model, are taken whole.
-        first_from_model = analytical_start and k == (1 if start is not None else 2)
-        omega = 1.0 if (analytical_start and k == 1) or first_from_model else t["relaxation"]
+        # No relaxation towards a start guess: while the run's friction was not the model's own (the analytical
+        # start, and the first friction from the model after another model's guess) the new one is taken whole.
+        omega = t["relaxation"] if from_model else 1.0
         for n in names:
             new = np.asarray(results[n].friction_coefficient.values)
             mu[n] = mu[n] + omega * (new - mu[n])
