@@ -70,19 +70,24 @@ def test_run_inside_a_dask_worker_uses_no_process_pool(client, tmp_path):
 
 def test_a_worker_killed_mid_sweep_loses_nothing(client, tmp_path):
     case = tribodyn.load_case(HYPOID)  # 0.05 s transients: a few tenths of a second per task
-    values = {"engine.final_torque": [100.0 + 10 * i for i in range(10)]}
+    values = {"engine.final_torque": [100.0 + 5 * i for i in range(16)]}
     pids = client.run(os.getpid)
     killed = {}
 
-    def kill_a_busy_worker():  # once tasks run on both workers, kill one of them with its tasks
-        deadline, since = time.monotonic() + 60, None
+    def kill_a_busy_worker():
+        # Kill the first worker seen with a task assigned at two polls in a row. (Waiting for both workers to be
+        # busy for 0.2 s without a gap was flaky: on an idle machine the gap between one task and the next on a
+        # worker often broke that window until the sweep had ended.)
+        deadline, last = time.monotonic() + 60, set()
         while time.monotonic() < deadline:
-            busy = [w for w, keys in client.processing().items() if keys and w in pids]
-            since = (since or time.monotonic()) if len(busy) == 2 else None
-            if since and time.monotonic() - since > 0.2:
-                killed["worker"] = busy[0]
-                os.kill(pids[busy[0]], signal.SIGKILL)
+            busy = {w for w, keys in client.processing().items() if keys and w in pids}
+            again = busy & last
+            if again:
+                worker = sorted(again)[0]
+                killed["worker"] = worker
+                os.kill(pids[worker], signal.SIGKILL)
                 return
+            last = busy
             time.sleep(0.02)
 
     t = threading.Thread(target=kill_a_busy_worker)
