@@ -2,12 +2,15 @@
 // default SolverOptions, Nijenbanning's fluid (Barus, incompressible). One line per solve:
 //   Ry/Rx, M, L, grid, status, finest-grid cycles, residual reduction (last / first finest-grid residual),
 //   final residual / discretisation-error estimate, hc/Nijenbanning, hmin/hc, grid-change estimate, time.
-// Usage: ehl_map LEVELS_CSV RATIOS_CSV [M_CSV] [L_CSV]   e.g. ehl_map 3,4,5 1,5 100 10
+// Usage: ehl_map LEVELS_CSV RATIOS_CSV [M_CSV] [L_CSV] [OPTION=VALUE,...]   e.g. ehl_map 3,4,5 1,5 100 10
+// The options override SolverOptions / GridOptions fields (the names below, see set_option) to compare a
+// candidate default against the current one on the same points.
 // L = 0 is the isoviscous limit (alpha = 0) at the speed parameter of L = 10 with alpha = 2e-8.
 // The peak resident memory of the process (VmHWM) is printed at the end.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -39,6 +42,39 @@ long peak_rss_kb() {
     return -1;
 }
 
+/// "name=value,name=value" onto the options; an unknown name exits 2.
+void set_options(const std::string& text, SolverOptions& o, GridOptions& g) {
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        const auto eq = item.find('=');
+        const std::string k = item.substr(0, eq);
+        const double v = eq == std::string::npos ? 1.0 : std::stod(item.substr(eq + 1));
+        if (k == "max_cycles") o.max_cycles_per_level = static_cast<int>(v);
+        else if (k == "adaptive_load") o.adaptive_load_relaxation = v != 0;
+        else if (k == "film_tolerance") o.film_tolerance = v;
+        else if (k == "residual_fraction") o.residual_fraction = v;
+        else if (k == "xline") o.relaxation = v != 0 ? RelaxationScheme::XLine : RelaxationScheme::Point;
+        else if (k == "omega_gs") o.omega_gauss_seidel = v;
+        else if (k == "omega_j") o.omega_jacobi = v;
+        else if (k == "switch_ratio") o.switch_ratio = v;
+        else if (k == "pre_sweeps") o.pre_sweeps = static_cast<int>(v);
+        else if (k == "post_sweeps") o.post_sweeps = static_cast<int>(v);
+        else if (k == "coarsest_sweeps") o.coarsest_sweeps = static_cast<int>(v);
+        else if (k == "load_relaxation") o.load_relaxation = v;
+        else if (k == "max_film_step") o.max_film_constant_step = v;
+        else if (k == "coarse_wedge_order") o.coarse_wedge_order = static_cast<int>(v);
+        else if (k == "coarse_intervals") g.coarse_intervals_x = static_cast<int>(v);
+        else if (k == "inlet") g.inlet = v;
+        else if (k == "outlet") g.outlet = v;
+        else if (k == "side_margin") g.side_margin = v;
+        else {
+            std::fprintf(stderr, "ehl_map: unknown option '%s'\n", k.c_str());
+            std::exit(2);
+        }
+    }
+}
+
 PointContactInput map_case(double M, double L, double ratio) {
     PointContactInput in = input_from_moes(M, L > 0 ? L : 10.0, kE, kRx, kRx * ratio, kEta, kAlpha);
     if (L == 0) in.fluid.pressure_viscosity_per_Pa = 0.0;
@@ -56,6 +92,9 @@ int main(int argc, char** argv) {
     const auto levels = parse(argv[1]), ratios = parse(argv[2]);
     const auto Ms = parse(argc > 3 ? argv[3] : "5,10,20,50,100,200,500,1000");
     const auto Ls = parse(argc > 4 ? argv[4] : "0,2.5,5,10,15,20");
+    SolverOptions options;
+    GridOptions grid;
+    if (argc > 5) set_options(argv[5], options, grid);
     std::printf("# Ry/Rx M L grid status cycles res_reduction res/disc hc/Nij hmin/hc grid_change time_s\n");
     int failed = 0, total = 0;
     for (double lv : levels)
@@ -63,12 +102,12 @@ int main(int argc, char** argv) {
             for (double L : Ls)
                 for (double M : Ms) {
                     const PointContactInput in = map_case(M, L, ratio);
-                    GridOptions g;
+                    GridOptions g = grid;
                     g.levels = static_cast<int>(lv);
                     const auto t0 = std::chrono::steady_clock::now();
                     ++total;
                     try {
-                        const PointContactResult r = solve_point_contact(in, g);
+                        const PointContactResult r = solve_point_contact(in, g, options, nullptr, nullptr);
                         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                         const double Hn = tribology::nijenbanning_central_H(M, L, 1.0 / ratio);
                         const double H = tribology::moes_H_from_film(r.central_film_m, in.speed_1_m_s + in.speed_2_m_s,
@@ -81,7 +120,9 @@ int main(int argc, char** argv) {
                     } catch (const std::exception& e) {
                         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                         ++failed;
-                        std::printf("%4g %6g %4g levels%-5g FAIL %.150s  %7.2f\n", ratio, M, L, lv, e.what(), t);
+                        // EHL_MAP_VERBOSE=1: the whole message (the residual history), else its start.
+                        const int width = std::getenv("EHL_MAP_VERBOSE") ? 100000 : 150;
+                        std::printf("%4g %6g %4g levels%-5g FAIL %.*s  %7.2f\n", ratio, M, L, lv, width, e.what(), t);
                     }
                     std::fflush(stdout);
                 }
