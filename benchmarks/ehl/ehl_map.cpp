@@ -64,6 +64,7 @@ void set_options(const std::string& text, SolverOptions& o, GridOptions& g) {
         else if (k == "load_relaxation") o.load_relaxation = v;
         else if (k == "max_film_step") o.max_film_constant_step = v;
         else if (k == "coarse_wedge_order") o.coarse_wedge_order = static_cast<int>(v);
+        else if (k == "elastic") o.elastic = v != 0;
         else if (k == "coarse_intervals") g.coarse_intervals_x = static_cast<int>(v);
         else if (k == "inlet") g.inlet = v;
         else if (k == "outlet") g.outlet = v;
