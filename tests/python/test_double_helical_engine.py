@@ -12,7 +12,7 @@ import xarray as xr
 import tribodyn
 from tribodyn import _core
 from tribodyn.case_edit import edit_text
-from tribodyn.double_helical import coupling, model as dh_model, run as dh_run
+from tribodyn.double_helical import contacts, coupling, model as dh_model, run as dh_run
 from tribodyn.executor import SerialExecutor
 
 SHORT = Path(__file__).resolve().parents[1] / "data" / "double_helical_short.toml"
@@ -102,8 +102,9 @@ _RUN_ATTRS = {"source"}
 RTOL = 1e-12
 
 
-def test_tribodyn_run_gives_the_python_paths_numbers(app, tmp_path):
-    text = analytical_text(**{"simulation.settle_cycles": 5, "simulation.record_cycles": 6})  # < 30 s in all
+def both_front_ends(app, tmp_path, text):
+    """tribodyn-run (2 threads) and the Python path (serial) on one data text: (data, C++ Dataset, Python
+    Dataset with the study attributes)."""
     case = tmp_path / "dh_analytical.toml"
     case.write_text(text)
     out = tmp_path / "app.nc"
@@ -114,7 +115,12 @@ def test_tribodyn_run_gives_the_python_paths_numbers(app, tmp_path):
     py = xr.merge(parts, compat="override", combine_attrs="drop_conflicts")
     py.attrs.update(dh_run.study_attributes(data))
     with xr.open_dataset(out) as cpp:
-        cpp = cpp.load()
+        return data, cpp.load(), py
+
+
+def test_tribodyn_run_gives_the_python_paths_numbers(app, tmp_path):
+    text = analytical_text(**{"simulation.settle_cycles": 5, "simulation.record_cycles": 6})  # < 30 s in all
+    _, cpp, py = both_front_ends(app, tmp_path, text)
     assert set(cpp.variables) == set(py.variables)
     for name in py.variables:
         a, b = cpp[name], py[name]
@@ -150,3 +156,26 @@ def test_tribodyn_run_reports_non_convergence_as_a_solver_error(app, tmp_path):
     assert line.startswith("tribodyn-run: solver error: nominal point: ")
     assert "coupled iteration did not converge at input speed 157.1 rad/s: iteration 1, relative load change inf" in line
     assert not (tmp_path / "x.nc").exists()
+
+
+def test_a_sweep_point_at_the_nominal_point_is_the_nominal_point(app, tmp_path):
+    # Both front ends couple a sweep point at the nominal speed and torque once, as the nominal point (issue 10
+    # speed-up; here speed point 1 of [52.36, 157.08] rad/s; the shipped sweep's 157.07999999999998 is 1 ulp
+    # off the nominal 157.08 and also counts: relative 1e-12). Checked against that point coupled on its own,
+    # as before (1e-9, far inside the results' amplitude_tolerance 5e-3; measured 0), and the two front ends
+    # agree as above.
+    text = analytical_text(**{"simulation.settle_cycles": 5, "simulation.record_cycles": 6, "sweep.speed_max": 157.08})
+    data, cpp, py = both_front_ends(app, tmp_path, text)
+    speed = float(data.sweep_speeds[1])
+    assert speed == pytest.approx(data.nominal.input_speed, rel=1e-12)
+    alone = dh_model.build(data, speed, data.nominal.input_torque)
+    point = coupling.couple(data, alone, contacts.contact_model(data, "analytical"))
+    expected = coupling.amplitudes(point.ds, alone)
+    for key, value in expected.items():
+        for ds in (cpp, py):
+            assert float(ds[f"speed_sweep_{key}"][1]) == pytest.approx(value, rel=1e-9), key
+            assert float(ds[f"speed_sweep_{key}"][1]) == ds.attrs[f"nominal_{key}"], key
+    for name in py.variables:
+        if name.startswith(("speed_sweep_", "torque_sweep_")):
+            np.testing.assert_allclose(cpp[name].values.astype(float), py[name].values.astype(float), rtol=RTOL,
+                                       atol=0, err_msg=name)

@@ -15,11 +15,13 @@ ContactLines::ContactLines(double pb, double eps_a, double b, double beta_b)
     require(std::isfinite(beta_b) && beta_b_ < M_PI / 2, "contact lines: base helix angle expected in (-90, 90) deg");
     eps_b_ = b * std::tan(beta_b_) / pb;
     require(eps_b_ < 50, "contact lines: overlap ratio b tan(beta_b) / p_bt expected < 50");
+    cos_beta_b_ = std::cos(beta_b_);
+    max_lines_ = static_cast<int>(std::ceil(eps_a_ + eps_b_)) + 1;
 }
 
 ContactLines ContactLines::spur(double pb, double eps, double b) { return ContactLines(pb, eps, b, 0.0); }
 
-int ContactLines::max_lines() const { return static_cast<int>(std::ceil(eps_a_ + eps_b_)) + 1; }
+int ContactLines::max_lines() const { return max_lines_; }
 
 int ContactLines::line_slots() const {
     // Spur: line k reaches the zone at s = 0 when k p_bt <= g; helical: its trailing end enters while
@@ -28,7 +30,10 @@ int ContactLines::line_slots() const {
 }
 
 bool ContactLines::line(double s, int k, ContactLineSegment& out) const {
-    s -= std::floor(s);
+    return line_at_fraction(s - std::floor(s), k, out);
+}
+
+bool ContactLines::line_at_fraction(double s, int k, ContactLineSegment& out) const {
     const double g = path_length_m();
     // Line k leads at (s + k) p_bt and trails eps_beta p_bt behind.
     const double lead = (s + k) * pb_, trail = lead - eps_b_ * pb_;
@@ -44,15 +49,16 @@ bool ContactLines::line(double s, int k, ContactLineSegment& out) const {
 
 int ContactLines::segments(double s, ContactLineSegment* out, int capacity) const {
     int n = 0;
+    s -= std::floor(s);
     // Only k = 0 .. ceil(eps_a + eps_b) can touch the zone.
-    for (int k = 0; k < max_lines() && n < capacity; ++k)
-        if (line(s, k, out[n])) ++n;
+    for (int k = 0; k < max_lines_ && n < capacity; ++k)
+        if (line_at_fraction(s, k, out[n])) ++n;
     return n;
 }
 
 double ContactLines::line_length_m(const ContactLineSegment& s) const {
     if (spur_limit()) return b_;
-    return (s.end_m - s.begin_m) * b_ / (std::cos(beta_b_) * eps_b_ * pb_);
+    return (s.end_m - s.begin_m) * b_ / (cos_beta_b_ * eps_b_ * pb_);
 }
 
 double ContactLines::total_length_m(double s) const {
@@ -63,7 +69,7 @@ double ContactLines::total_length_m(double s) const {
     return L;
 }
 
-double ContactLines::mean_length_m() const { return b_ * eps_a_ / std::cos(beta_b_); }
+double ContactLines::mean_length_m() const { return b_ * eps_a_ / cos_beta_b_; }
 
 std::vector<double> ContactLines::kinks() const {
     std::vector<double> out;

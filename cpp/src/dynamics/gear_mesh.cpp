@@ -27,13 +27,61 @@ double GearMesh::damping(double k) const {
     return 2.0 * damping_.ratio * std::sqrt(stiffness_.mean() * damping_.equivalent_mass_kg);
 }
 
+void MeshTimeState::copy_from(const MeshTimeState& o) {
+    t = o.t;
+    cycle = o.cycle;
+    static_error_m = o.static_error_m;
+    static_error_rate_m_s = o.static_error_rate_m_s;
+    stiffness_N_m = o.stiffness_N_m;
+    damping_N_s_m = o.damping_N_s_m;
+    segment_count = o.segment_count;
+    std::copy(o.segments, o.segments + o.segment_count, segments);
+}
+
+void GearMesh::compute_time_state(double t, MeshTimeState& ts) const {
+    ts.t = t;
+    ts.cycle = cycle(t);
+    const ContactLines* lines = path();
+    ts.segment_count = lines ? lines->segments(ts.cycle, ts.segments, MeshTimeState::capacity) : 0;
+    double e = 0.0, slope = 0.0;
+    if (!profile_.empty()) profile_.effective(*lines, ts.segments, ts.segment_count, e, slope);
+    // The same sums as static_error_m / static_error_rate_m_s.
+    const double h = harmonics_value(e_, t), hr = harmonics_rate(e_, t);
+    ts.static_error_m = profile_.empty() ? h : h + e;
+    ts.static_error_rate_m_s = profile_.empty() ? hr : hr + fm_ * slope;
+    ts.stiffness_N_m = stiffness_.at(ts.cycle);
+    ts.damping_N_s_m = damping(ts.stiffness_N_m);
+}
+
+void GearMesh::time_state(double t, MeshTimeState& out) const {
+    // One thread at a time uses the kept copy; another one meanwhile computes its own (never waits).
+    if (!cache_.busy.exchange(true, std::memory_order_acquire)) {
+        if (cache_.value.t == t) {
+            out.copy_from(cache_.value);
+            cache_.busy.store(false, std::memory_order_release);
+            return;
+        }
+        compute_time_state(t, out);
+        cache_.value.copy_from(out);
+        cache_.busy.store(false, std::memory_order_release);
+        return;
+    }
+    compute_time_state(t, out);
+}
+
 MeshState GearMesh::state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+    MeshTimeState ts;
+    return state(t, q, v, ts);
+}
+
+MeshState GearMesh::state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, MeshTimeState& ts) const {
+    time_state(t, ts);
     MeshState s{};
-    s.cycle = cycle(t);
-    s.dte_m = sign_ * p_.value(q) - static_error_m(t);
-    s.dte_rate_m_s = sign_ * p_.value(v) - static_error_rate_m_s(t);
-    s.stiffness_N_m = stiffness_.at(s.cycle);
-    s.damping_N_s_m = damping(s.stiffness_N_m);
+    s.cycle = ts.cycle;
+    s.dte_m = sign_ * p_.value(q) - ts.static_error_m;
+    s.dte_rate_m_s = sign_ * p_.value(v) - ts.static_error_rate_m_s;
+    s.stiffness_N_m = ts.stiffness_N_m;
+    s.damping_N_s_m = ts.damping_N_s_m;
     if (s.dte_m > 0)
         s.force_N = s.stiffness_N_m * s.dte_m + s.damping_N_s_m * s.dte_rate_m_s;
     else if (s.dte_m < -backlash_)
@@ -91,7 +139,9 @@ void GearMesh::outputs(double t, const Eigen::VectorXd& q, const Eigen::VectorXd
 }
 
 void GearMesh::roots(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& /*v*/, double* g) const {
-    const double dte = sign_ * p_.value(q) - static_error_m(t);
+    MeshTimeState ts;
+    time_state(t, ts);
+    const double dte = sign_ * p_.value(q) - ts.static_error_m;
     g[0] = dte;              // leaving / re-entering the drive flank
     g[1] = dte + backlash_;  // reaching the back flank
 }
@@ -121,6 +171,7 @@ void GearMesh::set_profile_deviation(std::vector<double> x_m, std::vector<double
     require(x_m.empty() || path() != nullptr, name() + ": set_profile_deviation needs the path of contact (set_path)");
     try {
         profile_ = ProfileDeviation(std::move(x_m), std::move(e_m));
+        cache_.clear();
     } catch (const InputError& e) {
         throw InputError(name() + ": " + e.what());
     }

@@ -15,6 +15,13 @@ ProfileDeviation::ProfileDeviation(std::vector<double> x, std::vector<double> e)
         require(std::isfinite(e_[i]), "profile deviation: e_m[" + std::to_string(i) + "] expected finite");
         require(i == 0 || x_[i] > x_[i - 1], "profile deviation: x_m expected strictly increasing at index " + std::to_string(i));
     }
+    if (x_.empty()) return;
+    slope_.assign(x_.size(), 0.0);
+    cumulative_.assign(x_.size(), 0.0);
+    for (size_t i = 0; i + 1 < x_.size(); ++i) {
+        slope_[i] = (e_[i + 1] - e_[i]) / (x_[i + 1] - x_[i]);
+        cumulative_[i + 1] = cumulative_[i] + 0.5 * (e_[i] + e_[i + 1]) * (x_[i + 1] - x_[i]);
+    }
 }
 
 namespace {
@@ -31,48 +38,44 @@ double ProfileDeviation::at(double v) const {
     if (x_.size() == 1 || v <= x_.front()) return e_.front();
     if (v >= x_.back()) return e_.back();
     const size_t i = interval(x_, v);
-    return e_[i] + (e_[i + 1] - e_[i]) * (v - x_[i]) / (x_[i + 1] - x_[i]);
+    return e_[i] + slope_[i] * (v - x_[i]);
 }
 
 double ProfileDeviation::slope(double v) const {
     if (x_.size() < 2 || v < x_.front() || v >= x_.back()) return 0.0;
-    const size_t i = interval(x_, v);
-    return (e_[i + 1] - e_[i]) / (x_[i + 1] - x_[i]);
+    return slope_[interval(x_, v)];
 }
 
-double ProfileDeviation::integral(double a, double b) const {
-    // Trapezoids between a, the table points inside (a, b), and b: exact for a piecewise-linear e.
-    double sum = 0.0, xa = a, ea = at(a);
-    for (size_t i = 0; i < x_.size(); ++i) {
-        if (x_[i] <= a || x_[i] >= b) continue;
-        sum += 0.5 * (ea + e_[i]) * (x_[i] - xa);
-        xa = x_[i];
-        ea = e_[i];
-    }
-    return sum + 0.5 * (ea + at(b)) * (b - xa);
+double ProfileDeviation::antiderivative(double v) const {
+    if (x_.size() == 1 || v <= x_.front()) return e_.front() * (v - x_.front());
+    if (v >= x_.back()) return cumulative_.back() + e_.back() * (v - x_.back());
+    const size_t i = interval(x_, v);
+    const double d = v - x_[i];
+    return cumulative_[i] + d * (e_[i] + 0.5 * slope_[i] * d);  // the trapezoid to v: exact for linear e
 }
+
+double ProfileDeviation::integral(double a, double b) const { return antiderivative(b) - antiderivative(a); }
 
 double ProfileDeviation::effective_m(const ContactLines& lines, double s) const {
     if (x_.empty()) return 0.0;
     ContactLineSegment seg[64];
-    const int n = lines.segments(s, seg, 64);
-    double num = 0.0, den = 0.0;
-    for (int i = 0; i < n; ++i) {
-        if (lines.spur_limit()) {
-            num += at(seg[i].end_m);
-            den += 1.0;
-        } else {
-            num += integral(seg[i].begin_m, seg[i].end_m);
-            den += seg[i].end_m - seg[i].begin_m;
-        }
-    }
-    return den > 0 ? num / den : 0.0;
+    double e = 0.0, slope = 0.0;
+    effective(lines, seg, lines.segments(s, seg, 64), e, slope);
+    return e;
 }
 
 double ProfileDeviation::effective_slope_m(const ContactLines& lines, double s) const {
     if (x_.size() < 2) return 0.0;
     ContactLineSegment seg[64];
-    const int n = lines.segments(s, seg, 64);
+    double e = 0.0, slope = 0.0;
+    effective(lines, seg, lines.segments(s, seg, 64), e, slope);
+    return slope;
+}
+
+void ProfileDeviation::effective(const ContactLines& lines, const ContactLineSegment* seg, int n, double& e_m,
+                                 double& slope_m) const {
+    e_m = slope_m = 0.0;
+    if (x_.empty()) return;
     const double pb = lines.base_pitch_m();  // every line moves one base pitch per cycle
     double num = 0.0, den = 0.0, dnum = 0.0, dden = 0.0;
     for (int i = 0; i < n; ++i) {
@@ -87,7 +90,9 @@ double ProfileDeviation::effective_slope_m(const ContactLines& lines, double s) 
         if (seg[i].end_free) { dnum += pb * at(seg[i].end_m); dden += pb; }
         if (seg[i].begin_free) { dnum -= pb * at(seg[i].begin_m); dden -= pb; }
     }
-    return den > 0 ? (dnum * den - num * dden) / (den * den) : 0.0;
+    if (!(den > 0)) return;
+    e_m = num / den;
+    if (x_.size() >= 2) slope_m = (dnum * den - num * dden) / (den * den);
 }
 
 }  // namespace tribodyn::dynamics

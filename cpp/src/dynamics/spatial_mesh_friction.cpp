@@ -58,6 +58,7 @@ void SpatialMeshFriction::coefficients_changed() {
     knot_g1_.assign(n, 0.0);
     piece_sign_.assign(n - 1, 0.0);
     for (size_t k = 0; k < n; ++k) knot_mu_[k] = coefficient_at(knot_x_[k]);
+    frictionless_ = std::all_of(knot_mu_.begin(), knot_mu_.end(), [](double m) { return m == 0.0; });
     for (size_t k = 0; k + 1 < n; ++k) {
         piece_sign_[k] = sliding_sign(sliding_speed_m_s(0.5 * (knot_x_[k] + knot_x_[k + 1])));
         double i0, i1;
@@ -84,11 +85,13 @@ double SpatialMeshFriction::next_breakpoint(double t) const {
 
 void SpatialMeshFriction::add_forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                      Eigen::VectorXd& f) const {
-    const MeshState st = mesh_.state(t, q, v);
+    if (frictionless_) return;  // m0 = m1 = 0 below: the force would add exactly zero
+    MeshTimeState ts;  // the mesh's lines in contact at t (GearMesh keeps them from its own force)
+    const MeshState st = mesh_.state(t, q, v, ts);
     if (st.force_N == 0.0) return;
     const ContactLines& lines = *mesh_.path();
-    ContactLineSegment seg[64];
-    const int n = lines.segments(st.cycle, seg, 64);
+    const ContactLineSegment* seg = ts.segments;
+    const int n = ts.segment_count;
     // m0 = int g dx, m1 = int x g dx with g(x) = mu(x) sgn(s(x)) over the lines (sums over pairs in the spur
     // limit); w the total weight (covered path length, or the number of pairs).
     double m0 = 0.0, m1 = 0.0, w = 0.0;

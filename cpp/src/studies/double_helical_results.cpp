@@ -1,6 +1,9 @@
 #include "tribodyn/studies/double_helical_results.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "tribodyn/errors.hpp"
 #include "tribodyn/studies/parallel_points.hpp"
@@ -81,10 +84,7 @@ struct SweepPoint {
     double final_residual = 0, mean_friction = 0, mesh_frequency_Hz = 0;
 };
 
-SweepPoint sweep_point(const DoubleHelicalCase& c, double speed, double torque) {
-    auto m = build_double_helical_point(c, speed, torque);
-    const auto contact = double_helical_analytical_contact(c);
-    const DoubleHelicalPoint p = couple_double_helical_point(c, m, contact.get(), std::nullopt, 1, contact.get());
+SweepPoint sweep_point(const dynamics::DoubleHelicalPlanetaryModel& m, const DoubleHelicalPoint& p) {
     SweepPoint r;
     for (auto type : kTypes) r.amplitudes[int(type)] = mesh_amplitudes(m, p.record, type);
     r.iterations = static_cast<long long>(p.history.size());
@@ -98,6 +98,20 @@ SweepPoint sweep_point(const DoubleHelicalCase& c, double speed, double torque) 
     r.mesh_frequency_Hz = m.mesh_frequency_Hz;
     return r;
 }
+
+// One operating point coupled with the analytical contact (its own start guess), as the sweeps run it.
+struct CoupledAt {
+    dynamics::DoubleHelicalPlanetaryModel model;
+    DoubleHelicalPoint point;
+};
+CoupledAt couple_analytical(const DoubleHelicalCase& c, double speed, double torque) {
+    auto m = build_double_helical_point(c, speed, torque);
+    const auto contact = double_helical_analytical_contact(c);
+    DoubleHelicalPoint p = couple_double_helical_point(c, m, contact.get(), std::nullopt, 1, contact.get());
+    return {std::move(m), std::move(p)};
+}
+
+bool same_value(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
 
 void add_sweep(ResultSet& s, const std::string& prefix, const std::string& dim, const std::vector<double>& values,
                const char* units, const char* meaning, const std::vector<SweepPoint>& pts) {
@@ -135,33 +149,51 @@ ResultSet run_double_helical_study(const DoubleHelicalCase& c, unsigned threads,
     const size_t ns = c.sweep_speeds_rad_s.size(), nt = c.sweep_torques_N_m.size(), total = 1 + ns + nt;
     const double speed0 = c.nominal.input_speed_rad_s, torque0 = c.nominal.input_torque_N_m;
     ResultSet s;
-    {
-        auto m = build_double_helical_point(c, speed0, torque0);
-        const auto contact = double_helical_analytical_contact(c);
-        try {
-            add_point(s, couple_double_helical_point(c, m, contact.get(), std::nullopt, threads, contact.get()), m);
-        } catch (const SolverError& e) {
-            throw SolverError("nominal point: " + std::string(e.what()));
-        }
+    // The nominal point and the sweep points are independent tasks on the threads. A sweep point at the
+    // nominal speed and torque (the shipped speed sweep has one) is the nominal point itself: this front end
+    // couples both with the analytical contact, so it is taken from the nominal point instead of run again.
+    std::vector<size_t> sweep_tasks;
+    std::optional<size_t> nominal_in_sweep;
+    for (size_t i = 0; i < ns + nt; ++i) {
+        const double speed = i < ns ? c.sweep_speeds_rad_s[i] : speed0;
+        const double torque = i < ns ? torque0 : c.sweep_torques_N_m[i - ns];
+        if (!nominal_in_sweep && same_value(speed, speed0) && same_value(torque, torque0))
+            nominal_in_sweep = i;
+        else
+            sweep_tasks.push_back(i);
     }
-    if (progress) progress(1, total);
+    std::optional<CoupledAt> nominal;
     std::vector<SweepPoint> pts(ns + nt);
+    size_t extra = 0;  // sweep points finished with the nominal one
     for_each_point(
-        ns + nt, threads,
-        [&](size_t i) {
+        1 + sweep_tasks.size(), threads,
+        [&](size_t task) {
+            if (task == 0) {
+                try {
+                    nominal.emplace(couple_analytical(c, speed0, torque0));
+                } catch (const SolverError& e) {
+                    throw SolverError("nominal point: " + std::string(e.what()));
+                }
+                return;
+            }
+            const size_t i = sweep_tasks[task - 1];
             const double speed = i < ns ? c.sweep_speeds_rad_s[i] : speed0;
             const double torque = i < ns ? torque0 : c.sweep_torques_N_m[i - ns];
             try {
-                pts[i] = sweep_point(c, speed, torque);
+                const CoupledAt r = couple_analytical(c, speed, torque);
+                pts[i] = sweep_point(r.model, r.point);
             } catch (const SolverError& e) {
                 throw SolverError((i < ns ? "speed sweep" : "torque sweep") + std::string(" point ") +
                                   std::to_string(i < ns ? i : i - ns) + " (" + std::to_string(speed) + " rad/s, " +
                                   std::to_string(torque) + " N m): " + e.what());
             }
         },
-        [&](size_t, size_t done) {
-            if (progress) progress(1 + done, total);
+        [&](size_t task, size_t done) {
+            if (task == 0 && nominal_in_sweep) extra = 1;
+            if (progress) progress(done + extra, total);
         });
+    add_point(s, nominal->point, nominal->model);
+    if (nominal_in_sweep) pts[*nominal_in_sweep] = sweep_point(nominal->model, nominal->point);
     add_sweep(s, "speed_sweep_", "speed", c.sweep_speeds_rad_s, "rad/s", "input (sun) speed",
               {pts.begin(), pts.begin() + ns});
     add_sweep(s, "torque_sweep_", "torque", c.sweep_torques_N_m, "N m", "input torque", {pts.begin() + ns, pts.end()});

@@ -48,20 +48,45 @@ def run_study(data, executor=None, progress=None, lubrication_speeds: int = 3, m
 
 def point_and_sweeps(data, executor, tick):
     """The coupled nominal point (the data's contact model) and the speed and torque sweeps (FAST): the part
-    of the study tribodyn-run also runs (same variables). Returns (the nominal CoupledPoint, [Datasets])."""
+    of the study tribodyn-run also runs (same variables). Returns (the nominal CoupledPoint, [Datasets]).
+
+    The sweep points (both sweeps) are one map over the executor (no worker waits for the other sweep). A
+    sweep point at the nominal speed and torque is the nominal point itself when that is coupled with FAST
+    too (the shipped speed sweep holds it): not run twice."""
+    speeds = np.asarray(data.sweep_speeds)
+    torques = np.asarray(data.sweep_torques)
+    s0, t0 = data.nominal.input_speed, data.nominal.input_torque
+    pairs = [(float(s), t0) for s in speeds] + [(s0, float(t)) for t in torques]
+    same = _nominal_index(data, pairs)
+    todo = [i for i in range(len(pairs)) if i != same]
     model = build(data)
     point = couple(data, model, contacts.contact_model(data))
     tick(1)
-    parts = [studies.coupled_point_dataset(data, point, prefix="nominal")]
-    nominal_torque = data.nominal.input_torque
-    speeds = np.asarray(data.sweep_speeds)
-    torques = np.asarray(data.sweep_torques)
-    parts.append(studies.operating_sweep(data, FAST, speeds, [nominal_torque] * len(speeds), executor, tick)
-                 .rename({v: f"speed_sweep_{v}" for v in studies.AMPLITUDE_KEYS(data)}))
-    parts.append(studies.operating_sweep(data, FAST, [data.nominal.input_speed] * len(torques), torques, executor,
-                                         tick, dim="torque")
-                 .rename({v: f"torque_sweep_{v}" for v in studies.AMPLITUDE_KEYS(data)}))
+    computed = studies.operating_points(data, FAST, [pairs[i] for i in todo], executor, tick)
+    results = dict(zip(todo, computed))
+    if same is not None:
+        results[same] = studies.point_summary(point, model)
+        tick(1)
+    ns = len(speeds)
+    parts = [studies.coupled_point_dataset(data, point, prefix="nominal"),
+             studies.stack_sweep([results[i] for i in range(ns)], speeds, None)
+             .rename({v: f"speed_sweep_{v}" for v in studies.AMPLITUDE_KEYS(data)}),
+             studies.stack_sweep([results[ns + i] for i in range(len(torques))], None, torques, dim="torque")
+             .rename({v: f"torque_sweep_{v}" for v in studies.AMPLITUDE_KEYS(data)})]
     return point, parts
+
+
+def _nominal_index(data, pairs):
+    """Index of the first (speed, torque) pair equal to the nominal operating point (relative 1e-12) when the
+    nominal point is coupled with FAST, else None."""
+    if data.tribology["contact_model"] != FAST:
+        return None
+    s0, t0 = data.nominal.input_speed, data.nominal.input_torque
+
+    def same(a, b):
+        return abs(a - b) <= 1e-12 * max(abs(a), abs(b))
+
+    return next((i for i, (s, t) in enumerate(pairs) if same(s, s0) and same(t, t0)), None)
 
 
 def study_attributes(data) -> dict:

@@ -38,6 +38,11 @@ def _operating_point(item):
     else:  # mixed: the case roughness; full film: mixed lubrication off and smooth surfaces
         sigma = 1e-9 if state == "full_film" else None
         point = couple(data, model, _contact(data, kind, sigma, mixed=False if state == "full_film" else None))
+    return point_summary(point, model)
+
+
+def point_summary(point, model) -> dict:
+    """What a sweep reports of one coupled point: the amplitudes and the convergence (AMPLITUDE_KEYS)."""
     out = amplitudes(point.ds, model)
     out["iterations"] = len(point.history)
     out["final_residual"] = point.history[-1]["residual"]
@@ -58,13 +63,23 @@ def _stack(results, dim, values, attrs):
     return xr.Dataset(data, coords={dim: (dim, np.asarray(values), attrs)})
 
 
-def operating_sweep(data, kind, speeds, torques, executor, progress=None, state="mixed", dim="speed"):
-    """Amplitudes over paired (speed, torque) operating points, stacked along `dim`."""
-    items = [(data.text, data.source_name, float(s), float(t), kind, state) for s, t in zip(speeds, torques)]
-    results = executor.map(_operating_point, items, progress)
+def operating_points(data, kind, pairs, executor, progress=None, state="mixed") -> list:
+    """point_summary of each (speed [rad/s], torque [N m]) pair, coupled on the executor."""
+    items = [(data.text, data.source_name, float(s), float(t), kind, state) for s, t in pairs]
+    return executor.map(_operating_point, items, progress)
+
+
+def stack_sweep(results, speeds, torques, dim="speed"):
+    """The point summaries of a sweep as a Dataset along `dim` ("speed" or "torque")."""
     values, attrs = (speeds, {"units": "rad/s", "long_name": "input (sun) speed"}) if dim == "speed" else (
         torques, {"units": "N m", "long_name": "input torque"})
     return _stack(results, dim, values, attrs)
+
+
+def operating_sweep(data, kind, speeds, torques, executor, progress=None, state="mixed", dim="speed"):
+    """Amplitudes over paired (speed, torque) operating points, stacked along `dim`."""
+    results = operating_points(data, kind, list(zip(speeds, torques)), executor, progress, state)
+    return stack_sweep(results, speeds, torques, dim)
 
 
 def lubrication_states(data, kind, speeds, executor, progress=None):

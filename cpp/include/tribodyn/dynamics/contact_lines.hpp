@@ -62,7 +62,13 @@ public:
     std::vector<double> kinks() const;
 
 private:
+    // Line k at a cycle fraction s already in [0, 1) (segments() reduces s once for all its lines).
+    bool line_at_fraction(double s, int k, ContactLineSegment& out) const;
+
     double pb_, eps_a_, eps_b_, b_, beta_b_;
+    // Derived once (the right-hand side asks for them at every line): cos(beta_b), max_lines().
+    double cos_beta_b_ = 1.0;
+    int max_lines_ = 1;
 };
 
 }  // namespace tribodyn::dynamics

@@ -1,6 +1,8 @@
 #pragma once
 // Gear mesh element: deflection along the line of action from a DOF projection, time-varying mesh
 // stiffness, damping, backlash dead zone on both flanks, static transmission error and mesh phase.
+#include <atomic>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -28,6 +30,19 @@ struct MeshState {
     double force_N;      ///< contact force, positive on the drive flank, negative on the back flank
 };
 
+/// The part of a mesh's state that depends on time alone: the cycle, the static transmission error and its
+/// rate, the stiffness and damping, and the lines in contact (path segments at the cycle; none without a
+/// path). The right-hand side needs it several times at one t (the mesh, its friction element, the root
+/// functions), so GearMesh keeps the last one (GearMesh::time_state).
+struct MeshTimeState {
+    static constexpr int capacity = 64;  ///< segments kept (ContactLines::max_lines() <= 61)
+    double t = std::numeric_limits<double>::quiet_NaN();
+    double cycle = 0, static_error_m = 0, static_error_rate_m_s = 0, stiffness_N_m = 0, damping_N_s_m = 0;
+    int segment_count = 0;
+    ContactLineSegment segments[capacity];
+    void copy_from(const MeshTimeState& o);  ///< the used segments only
+};
+
 /// Smallest time t_b > t at which the mesh cycle c(t) = cycle_at_t + f_mesh (t_b - t) reaches n + j for an
 /// integer n and some j in `fractions` (cycle fractions in [0, 1)); infinity if `fractions` is empty.
 /// A crossing within 1e-9 cycles after t counts as just passed and is not reported again.
@@ -48,6 +63,12 @@ public:
     const char* kind() const override { return "mesh"; }
 
     MeshState state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+    /// The same, from the time part `ts` (time_state(t, ts) is called first).
+    MeshState state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, MeshTimeState& ts) const;
+    /// The time-dependent part at t into `out`: the last one computed is kept and returned again for the same
+    /// t (bit for bit what a new evaluation gives; cleared when the profile deviation changes). Safe from
+    /// several threads: a thread that finds the copy in use computes its own.
+    void time_state(double t, MeshTimeState& out) const;
     double cycle(double t) const { return phase_ + fm_ * t; }
     double mesh_frequency_Hz() const { return fm_; }
     double backlash_m() const { return backlash_; }
@@ -91,6 +112,17 @@ public:
 
 private:
     double damping(double k) const;
+    void compute_time_state(double t, MeshTimeState& out) const;
+
+    // The last time state (time_state). Copying or moving a mesh starts with an empty one.
+    struct TimeCache {
+        TimeCache() = default;
+        TimeCache(const TimeCache&) {}
+        TimeCache& operator=(const TimeCache&) { clear(); return *this; }
+        void clear() { value.t = std::numeric_limits<double>::quiet_NaN(); }
+        std::atomic<bool> busy{false};
+        MeshTimeState value;
+    };
 
     Projection p_;
     MeshStiffness stiffness_;
@@ -102,6 +134,7 @@ private:
     std::optional<ContactLines> path_;
     std::optional<ContactLines> pairs_;  // unit-pitch spur lines of the stiffness's contact ratio (no path)
     ProfileDeviation profile_;
+    mutable TimeCache cache_;
 };
 
 }  // namespace tribodyn::dynamics

@@ -29,11 +29,18 @@ public:
     double effective_m(const ContactLines& lines, double cycle_fraction) const;
     /// d e_eff / d s [m per cycle] (right derivative), for the static-error rate f_mesh d e_eff / d s.
     double effective_slope_m(const ContactLines& lines, double cycle_fraction) const;
+    /// Both at once from the segments of the lines in contact (lines.segments at that cycle fraction).
+    void effective(const ContactLines& lines, const ContactLineSegment* segments, int count, double& e_m,
+                   double& slope_m_per_cycle) const;
 
 private:
     double slope(double x_m) const;             // right derivative of e
     double integral(double a_m, double b_m) const;  // exact for the piecewise-linear e
+    double antiderivative(double x_m) const;        // int_{x_0}^{x} e (e constant beyond the table's ends)
     std::vector<double> x_, e_;
+    // Derived once (the right-hand side reads e at every line end): the slope of each interval and the
+    // integral of e from x_0 to each table point.
+    std::vector<double> slope_, cumulative_;
 };
 
 }  // namespace tribodyn::dynamics

@@ -62,6 +62,7 @@ private:
     std::vector<double> breaks_;
     // Pieces between the bin centres, the pitch point and the path ends: mu linear and sgn(s) constant on each.
     std::vector<double> knot_x_, knot_mu_, knot_g0_, knot_g1_, piece_sign_;
+    bool frictionless_ = true;  // mu = 0 at every knot: no force (the coupled iteration's first run)
 };
 
 }  // namespace tribodyn::dynamics

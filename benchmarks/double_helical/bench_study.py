@@ -1,0 +1,108 @@
+"""The analytical-contact double-helical study (nominal point + every speed and torque of the data, issue 10's
+"< 2 min" target) before and after the issue-10 speed-up, in this one process on this machine:
+
+- tribodyn-run of the code before (--base-app, built from the parent commit) and after (--app), 2 threads, on
+  the shipped data: wall times, their ratio, and every variable of the two results compared (largest
+  relative difference per variable, against the study's stated tolerances);
+- the Python path (tribodyn.double_helical.run.point_and_sweeps, the part of `tribodyn run
+  cases/double_helical_planetary.py` with the sweeps) on 2 worker processes, with the current code;
+- the load average before and after each run (the machine is shared).
+
+    python benchmarks/double_helical/bench_study.py --base-app build/base/tribodyn-run \
+        --app build/py/tribodyn-run [--python] [--quick] > benchmarks/double_helical/results_study.txt
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+# Differ by design between two runs: wall times and who wrote the file.
+SKIP = {"iteration_seconds"}
+
+
+def load() -> str:
+    return "/".join(f"{x:.1f}" for x in os.getloadavg())
+
+
+def run_app(app: str, case: Path, out: Path, threads: int):
+    t = time.perf_counter()
+    before = load()
+    r = subprocess.run([app, str(case), "-o", str(out), "--quiet", "--threads", str(threads)], capture_output=True,
+                       text=True)
+    wall = time.perf_counter() - t
+    if r.returncode != 0:
+        raise SystemExit(f"{app}: exit {r.returncode}: {r.stderr.strip()}")
+    return wall, before, load()
+
+
+def compare(a_path: Path, b_path: Path) -> list[tuple[str, float]]:
+    """Largest relative difference of every numeric variable (relative to the largest |value| of it)."""
+    import xarray as xr
+
+    out = []
+    with xr.open_dataset(a_path) as a, xr.open_dataset(b_path) as b:
+        assert set(a.variables) == set(b.variables), set(a.variables) ^ set(b.variables)
+        for name in sorted(a.variables):
+            if name in SKIP or a[name].dtype.kind not in "fiu":
+                continue
+            x, y = a[name].values.astype(float), b[name].values.astype(float)
+            scale = max(float(np.nanmax(np.abs(x))), 1e-300)
+            out.append((name, float(np.nanmax(np.abs(x - y))) / scale))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--base-app", default=str(ROOT / "build" / "base" / "tribodyn-run"))
+    ap.add_argument("--app", default=str(ROOT / "build" / "py" / "tribodyn-run"))
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--python", action="store_true", help="also time the Python path (current code)")
+    ap.add_argument("--quick", action="store_true", help="tests/data/double_helical_short.toml (analytical)")
+    args = ap.parse_args()
+    path = ROOT / ("tests/data/double_helical_short.toml" if args.quick else "cases/data/double_helical_planetary.toml")
+    text = path.read_text()
+    if args.quick:
+        from tribodyn.case_edit import edit_text
+        text = edit_text(text, {"tribology.contact_model": "analytical"}, str(path))
+    print(f"# {path.name}; {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; load average (1/5/15 min) at start {load()}")
+    with tempfile.TemporaryDirectory() as tmp:
+        case = Path(tmp) / "data.toml"
+        case.write_text(text)
+        base_out, new_out = Path(tmp) / "base.nc", Path(tmp) / "new.nc"
+        t_base, l0, l1 = run_app(args.base_app, case, base_out, args.threads)
+        print(f"tribodyn-run before (parent commit), --threads {args.threads}: {t_base:.1f} s (load {l0} -> {l1})")
+        t_new, l0, l1 = run_app(args.app, case, new_out, args.threads)
+        print(f"tribodyn-run after, --threads {args.threads}: {t_new:.1f} s (load {l0} -> {l1}); "
+              f"x{t_base / t_new:.2f} against before")
+        diffs = compare(base_out, new_out)
+        worst = max(diffs, key=lambda d: d[1])
+        print(f"results after vs before: {len(diffs)} numeric variables, largest relative difference "
+              f"{worst[1]:.2e} ({worst[0]})")
+        for name, d in diffs:
+            if d > 0:
+                print(f"  {name}: {d:.2e}")
+    if args.python:
+        from tribodyn.double_helical import model as dh_model, run as dh_run
+        from tribodyn.executor import ProcessExecutor
+
+        data = dh_model.parse_data(text, str(path))
+        ex = ProcessExecutor(args.threads)
+        before = load()
+        t = time.perf_counter()
+        dh_run.point_and_sweeps(data, ex, lambda n: None)
+        t_py = time.perf_counter() - t
+        print(f"Python path (point_and_sweeps), {args.threads} worker processes, after: {t_py:.1f} s "
+              f"(load {before} -> {load()})")
+
+
+if __name__ == "__main__":
+    main()
