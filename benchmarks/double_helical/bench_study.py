@@ -43,8 +43,9 @@ def run_app(app: str, case: Path, out: Path, threads: int):
     return wall, before, load()
 
 
-def compare(a_path: Path, b_path: Path) -> list[tuple[str, float]]:
-    """Largest relative difference of every numeric variable (relative to the largest |value| of it)."""
+def compare(a_path: Path, b_path: Path) -> list[tuple[str, float, str]]:
+    """Largest relative difference of every numeric variable and float attribute (relative to the largest
+    |value| of it; NaN where both are NaN counts as equal), and where it is."""
     import xarray as xr
 
     out = []
@@ -53,9 +54,15 @@ def compare(a_path: Path, b_path: Path) -> list[tuple[str, float]]:
         for name in sorted(a.variables):
             if name in SKIP or a[name].dtype.kind not in "fiu":
                 continue
-            x, y = a[name].values.astype(float), b[name].values.astype(float)
-            scale = max(float(np.nanmax(np.abs(x))), 1e-300)
-            out.append((name, float(np.nanmax(np.abs(x - y))) / scale))
+            x, y = a[name].values.astype(float).ravel(), b[name].values.astype(float).ravel()
+            both_nan = np.isnan(x) & np.isnan(y)
+            d = np.where(both_nan, 0.0, np.abs(x - y))
+            scale = max(float(np.nanmax(np.abs(np.where(both_nan, 0.0, x)))), 1e-300)
+            k = int(np.nanargmax(d)) if d.size else 0
+            out.append((name, float(d[k]) / scale if d.size else 0.0, f"index {k}"))
+        for key, v in a.attrs.items():
+            if isinstance(v, (float, np.floating)):
+                out.append((f"attribute {key}", abs(float(b.attrs[key]) - float(v)) / max(abs(float(v)), 1e-300), ""))
     return out
 
 
@@ -85,11 +92,11 @@ def main():
               f"x{t_base / t_new:.2f} against before")
         diffs = compare(base_out, new_out)
         worst = max(diffs, key=lambda d: d[1])
-        print(f"results after vs before: {len(diffs)} numeric variables, largest relative difference "
-              f"{worst[1]:.2e} ({worst[0]})")
-        for name, d in diffs:
+        print(f"results after vs before: {len(diffs)} numeric variables and attributes, largest relative "
+              f"difference {worst[1]:.2e} ({worst[0]}); the others that differ:")
+        for name, d, where in diffs:
             if d > 0:
-                print(f"  {name}: {d:.2e}")
+                print(f"  {name}: {d:.2e} {where}")
     if args.python:
         from tribodyn.double_helical import model as dh_model, run as dh_run
         from tribodyn.executor import ProcessExecutor

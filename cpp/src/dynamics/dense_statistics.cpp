@@ -37,6 +37,10 @@ constexpr double wk15[8] = {0.022935322010529224963732008058970, 0.0630920926299
 constexpr double wg7[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
                            0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 constexpr Rule kronrod7{4, xk7, wk7, wg3}, kronrod15{8, xk15, wk15, wg7};
+// Safety factor of the bound on how far a value between the step nodes can move from them (step_extremes).
+constexpr double kReach = 4.0;
+// Every value within `reach` of x lies inside [lo, hi] (false while the extremes are NaN).
+bool inside(double lo, double hi, double x, double reach) { return lo <= x - reach && x + reach <= hi; }
 }  // namespace
 
 DenseStatistics::DenseStatistics(double integral_rtol, int max_segment_steps)
@@ -173,7 +177,12 @@ void DenseStatistics::step_extremes(const Group& g, double ta, double tb) {
         if (ch.extremes == Extremes::RateRoots) {
             for (int j = 0; j < 2; ++j) {
                 const double r0 = y(ch.rate, j), r1 = y(ch.rate, j + 1);
-                if (std::isfinite(r0) && std::isfinite(r1) && r0 * r1 < 0)
+                if (!(std::isfinite(r0) && std::isfinite(r1) && r0 * r1 < 0)) continue;
+                // From the node to the rate's root the value moves by at most max |rate| (t1 - t0), and on
+                // this part of a step |rate| stays near max(|r0|, |r1|): a root whose value cannot leave the
+                // extremes found so far, with kReach times that margin, cannot change them (not located).
+                const double reach = kReach * std::max(std::abs(r0), std::abs(r1)) * (nodes[j + 1] - nodes[j]);
+                if (!inside(min_[g.first + c], max_[g.first + c], y(c, j), reach))
                     locate_rate_root(g, c, nodes[j], r0, nodes[j + 1], r1);
             }
             continue;
@@ -181,6 +190,12 @@ void DenseStatistics::step_extremes(const Group& g, double ta, double tb) {
         const double f0 = y(c, 0), f1 = y(c, 1), f2 = y(c, 2);
         const bool interior = (f1 < f0 && f1 < f2) || (f1 > f0 && f1 > f2);
         if (!interior || !std::isfinite(f0 + f1 + f2)) continue;
+        // The vertex value lies near the parabola's, f1 - (f0 - f2)^2 / (8 (f0 - 2 f1 + f2)): if kReach times
+        // the larger of the nodes' spread and that rise keeps it inside the extremes so far, it cannot change
+        // them (not evaluated).
+        const double rise = 0.125 * (f0 - f2) * (f0 - f2) / std::abs(f0 - 2 * f1 + f2);
+        const double spread = std::max({f0, f1, f2}) - std::min({f0, f1, f2});
+        if (inside(min_[g.first + c], max_[g.first + c], f1, kReach * std::max(spread, rise))) continue;
         // Vertex of the parabola through the three equally spaced nodes.
         const double h = 0.5 * (tb - ta);
         const double t = std::clamp(nodes[1] + 0.5 * h * (f0 - f2) / (f0 - 2 * f1 + f2), ta, tb);

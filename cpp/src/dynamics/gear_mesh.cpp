@@ -38,6 +38,19 @@ void MeshTimeState::copy_from(const MeshTimeState& o) {
     std::copy(o.segments, o.segments + o.segment_count, segments);
 }
 
+namespace {
+// harmonics_value and harmonics_rate at once: one sincos per harmonic, the same expressions and sums.
+void harmonics_value_and_rate(const std::vector<Harmonic>& h, double t, double& value, double& rate) {
+    value = rate = 0.0;
+    for (const auto& k : h) {
+        double s, c;
+        sincos(2 * M_PI * k.frequency_Hz * t + k.phase_rad, &s, &c);
+        value += k.amplitude * s;
+        rate += k.amplitude * 2 * M_PI * k.frequency_Hz * c;
+    }
+}
+}  // namespace
+
 void GearMesh::compute_time_state(double t, MeshTimeState& ts) const {
     ts.t = t;
     ts.cycle = cycle(t);
@@ -46,7 +59,8 @@ void GearMesh::compute_time_state(double t, MeshTimeState& ts) const {
     double e = 0.0, slope = 0.0;
     if (!profile_.empty()) profile_.effective(*lines, ts.segments, ts.segment_count, e, slope);
     // The same sums as static_error_m / static_error_rate_m_s.
-    const double h = harmonics_value(e_, t), hr = harmonics_rate(e_, t);
+    double h, hr;
+    harmonics_value_and_rate(e_, t, h, hr);
     ts.static_error_m = profile_.empty() ? h : h + e;
     ts.static_error_rate_m_s = profile_.empty() ? hr : hr + fm_ * slope;
     ts.stiffness_N_m = stiffness_.at(ts.cycle);

@@ -19,6 +19,10 @@
 //        derivative) between nodes, located by regula falsi (Illinois);
 //      * AtSteps: the node values, and the vertex of the parabola through them when the middle node is
 //        the extreme one.
+//    A root or vertex is not refined when no value near it can leave the extremes found so far: the value
+//    at a rate root lies within max(|r0|, |r1|) (t1 - t0) of the node's, a vertex value within the nodes'
+//    spread or the parabola's rise of the middle node; with 4 times that margin still inside [min, max], the
+//    refinement could not change them (the same extremes at a fraction of the evaluations).
 //    Non-finite values (e.g. a film where no tooth pair is loaded) are ignored by the extremes; an integral
 //    of a non-finite value is NaN.
 // A group is evaluated at the step nodes only if it has extreme channels and at the quadrature nodes only
