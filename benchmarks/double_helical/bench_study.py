@@ -9,13 +9,16 @@
 - the load average before and after each run (the machine is shared).
 
     python benchmarks/double_helical/bench_study.py --base-app build/base/tribodyn-run \
-        --app build/py/tribodyn-run [--python] [--quick] > benchmarks/double_helical/results_study.txt
+        --app build/py/tribodyn-run [--base-probe P0 --probe P1] [--python] [--quick] \
+        > benchmarks/double_helical/results_study.txt
+    (P0, P1: benchmarks/double_helical/dynamics_probe.cpp built against the two libraries, see its header)
 """
 from __future__ import annotations
 
 import argparse
 import os
 import platform
+import resource
 import subprocess
 import tempfile
 import time
@@ -32,20 +35,28 @@ def load() -> str:
     return "/".join(f"{x:.1f}" for x in os.getloadavg())
 
 
-def run_app(app: str, case: Path, out: Path, threads: int):
-    t = time.perf_counter()
-    before = load()
-    r = subprocess.run([app, str(case), "-o", str(out), "--quiet", "--threads", str(threads)], capture_output=True,
-                       text=True)
-    wall = time.perf_counter() - t
+def child_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run(cmd: list[str]):
+    """(wall [s], CPU of the child [s], load before, load after, stdout)."""
+    before, cpu, t = load(), child_cpu(), time.perf_counter()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    wall, cpu = time.perf_counter() - t, child_cpu() - cpu
     if r.returncode != 0:
-        raise SystemExit(f"{app}: exit {r.returncode}: {r.stderr.strip()}")
-    return wall, before, load()
+        raise SystemExit(f"{cmd[0]}: exit {r.returncode}: {r.stderr.strip()}")
+    return wall, cpu, before, load(), r.stdout
+
+
+def run_app(app: str, case: Path, out: Path, threads: int):
+    return run([app, str(case), "-o", str(out), "--quiet", "--threads", str(threads)])
 
 
 def compare(a_path: Path, b_path: Path) -> list[tuple[str, float, str]]:
     """Largest relative difference of every numeric variable and float attribute (relative to the largest
-    |value| of it; NaN where both are NaN counts as equal), and where it is."""
+    |value| of it; NaN where both are NaN, and equal infinities, count as equal), and where it is."""
     import xarray as xr
 
     out = []
@@ -56,7 +67,8 @@ def compare(a_path: Path, b_path: Path) -> list[tuple[str, float, str]]:
                 continue
             x, y = a[name].values.astype(float).ravel(), b[name].values.astype(float).ravel()
             both_nan = np.isnan(x) & np.isnan(y)
-            d = np.where(both_nan, 0.0, np.abs(x - y))
+            with np.errstate(invalid="ignore"):  # inf - inf (the first iteration's residual): equal below
+                d = np.where(both_nan | (x == y), 0.0, np.abs(x - y))
             scale = max(float(np.nanmax(np.abs(np.where(both_nan, 0.0, x)))), 1e-300)
             k = int(np.nanargmax(d)) if d.size else 0
             out.append((name, float(d[k]) / scale if d.size else 0.0, f"index {k}"))
@@ -71,6 +83,8 @@ def main():
     ap.add_argument("--base-app", default=str(ROOT / "build" / "base" / "tribodyn-run"))
     ap.add_argument("--app", default=str(ROOT / "build" / "py" / "tribodyn-run"))
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--base-probe", help="dynamics_probe built against the parent commit's library")
+    ap.add_argument("--probe", help="dynamics_probe built against this library")
     ap.add_argument("--python", action="store_true", help="also time the Python path (current code)")
     ap.add_argument("--quick", action="store_true", help="tests/data/double_helical_short.toml (analytical)")
     args = ap.parse_args()
@@ -85,11 +99,18 @@ def main():
         case = Path(tmp) / "data.toml"
         case.write_text(text)
         base_out, new_out = Path(tmp) / "base.nc", Path(tmp) / "new.nc"
-        t_base, l0, l1 = run_app(args.base_app, case, base_out, args.threads)
-        print(f"tribodyn-run before (parent commit), --threads {args.threads}: {t_base:.1f} s (load {l0} -> {l1})")
-        t_new, l0, l1 = run_app(args.app, case, new_out, args.threads)
-        print(f"tribodyn-run after, --threads {args.threads}: {t_new:.1f} s (load {l0} -> {l1}); "
-              f"x{t_base / t_new:.2f} against before")
+        for label, probe in (("before", args.base_probe), ("after", args.probe)):
+            if probe and Path(probe).exists():
+                wall, cpu, l0, l1, out = run([probe, str(case)])
+                steps = next((ln for ln in out.splitlines() if ln.startswith("last run")), "")
+                print(f"one coupled point (dynamics_probe, 2 runs, 1 thread) {label}: {wall:.2f} s wall, {cpu:.2f} s CPU "
+                      f"(load {l0} -> {l1}); {steps}")
+        t_base, c_base, l0, l1, _ = run_app(args.base_app, case, base_out, args.threads)
+        print(f"tribodyn-run before (parent commit), --threads {args.threads}: {t_base:.1f} s wall, {c_base:.1f} s CPU "
+              f"(load {l0} -> {l1})")
+        t_new, c_new, l0, l1, _ = run_app(args.app, case, new_out, args.threads)
+        print(f"tribodyn-run after, --threads {args.threads}: {t_new:.1f} s wall, {c_new:.1f} s CPU (load {l0} -> {l1}); "
+              f"x{t_base / t_new:.2f} wall, x{c_base / c_new:.2f} CPU against before")
         diffs = compare(base_out, new_out)
         worst = max(diffs, key=lambda d: d[1])
         print(f"results after vs before: {len(diffs)} numeric variables and attributes, largest relative "
@@ -103,12 +124,13 @@ def main():
 
         data = dh_model.parse_data(text, str(path))
         ex = ProcessExecutor(args.threads)
-        before = load()
+        before, cpu = load(), child_cpu() + sum(resource.getrusage(resource.RUSAGE_SELF)[:2])
         t = time.perf_counter()
         dh_run.point_and_sweeps(data, ex, lambda n: None)
         t_py = time.perf_counter() - t
-        print(f"Python path (point_and_sweeps), {args.threads} worker processes, after: {t_py:.1f} s "
-              f"(load {before} -> {load()})")
+        cpu = child_cpu() + sum(resource.getrusage(resource.RUSAGE_SELF)[:2]) - cpu
+        print(f"Python path (point_and_sweeps), {args.threads} worker processes, after: {t_py:.1f} s wall, "
+              f"{cpu:.1f} s CPU (this process and its workers; load {before} -> {load()})")
 
 
 if __name__ == "__main__":
