@@ -88,19 +88,33 @@ def _validate(args) -> int:
 def _plot(args) -> int:
     import tribodyn
 
-    if len(args.results) == 1 and not args.paper:
-        for p in _plot_any(_load_results(args.results[0]), args.output, args):
-            print(f"wrote {p}")
-        return 0
-    # Several hypoid results (or --paper): the paper's numbered figures, each file identified by its attributes.
-    from tribodyn.hypoid_figures import plot_paper_figures
+    from tribodyn.compare_figures import all_planetary, plot_planetary_comparison
 
+    if len(args.results) == 1 and not args.paper:
+        ds = _load_results(args.results[0])
+        if not all_planetary({args.results[0]: ds}):
+            for p in _plot_any(ds, args.output, args):
+                print(f"wrote {p}")
+            return 0
     results, unreadable = {}, []
     for r in args.results:
         try:
             results[r] = tribodyn.load(r)
         except (OSError, ValueError) as e:   # missing, or not a results file: name it, draw the rest
             unreadable.append(f"{r}: cannot be read as a results file ({e})")
+    if not args.paper and all_planetary(results) and not unreadable:
+        # Several planetary sweeps (files, or the values of a `tribodyn sweep`): one figure, the same axes.
+        if args.mesh is not None:
+            raise tribodyn.InputError("--mesh: the comparison draws the worst planet of each mesh type of each file")
+        with _figure_options(args):
+            try:
+                print(f"wrote {plot_planetary_comparison(results, args.output)}")
+            except ValueError as e:
+                raise tribodyn.InputError(str(e)) from None
+        return 0
+    # Several hypoid results (or --paper): the paper's numbered figures, each file identified by its attributes.
+    from tribodyn.hypoid_figures import plot_paper_figures
+
     if args.mesh is not None:
         raise tribodyn.InputError("--mesh: the hypoid paper's figures have no meshes to choose")
     with _figure_options(args):
@@ -152,8 +166,9 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("validate", help="check case files without running them")
     p.add_argument("cases", nargs="+")
     p.set_defaults(fn=_validate)
-    p = sub.add_parser("plot", help="draw the study's figures from a results file; from several hypoid results "
-                                     "(complete, torsional, stiffer bearings; any order) the paper's Figs. 2-12")
+    p = sub.add_parser("plot", help="draw the study's figures from a results file; from several planetary sweeps "
+                                     "one figure comparing them (compare_planetary.png); from several hypoid "
+                                     "results (complete, torsional, stiffer bearings; any order) the paper's Figs. 2-12")
     p.add_argument("results", nargs="+")
     p.add_argument("--paper", action="store_true",
                    help="hypoid: the paper's numbered figures even from one file (what is missing is reported)")

@@ -156,3 +156,73 @@ def test_plot_command_takes_mesh_format_and_dpi(synthetic_ds, tmp_path, capsys):
     synthetic_ds.assign_attrs(study="ehl_contact").to_netcdf(tmp_path / "ehl.nc")
     assert main(["plot", str(tmp_path / "ehl.nc"), "-o", str(out), "--mesh", "x"]) == 2
     assert "figure option 'mesh': the figures of study 'ehl_contact' do not take it" in capsys.readouterr().err
+
+
+def test_plot_command_compares_several_planetary_sweeps_on_one_figure(synthetic_ds, tmp_path, capsys, monkeypatch):
+    # Two planetary sweeps (a case and its variant with 1.5x the DTE): one figure, every file on the same
+    # axes; the curves drawn are each file's own DTE peak-to-peak (checked against the datasets).
+    pytest.importorskip("tribodyn._core")
+    from tribodyn.cli import main
+    from tribodyn import analysis as an
+
+    base = synthetic_ds.assign_attrs(study="planetary_hev", case_source="cases/planetary_hev.toml")
+    variant = base.copy()
+    for name in ("dte", "dte_max", "dte_min"):
+        if name in variant:
+            variant[name] = variant[name] * 1.5
+    variant.attrs["case_edits"] = "{\"lubricant.temperature\": 373.15}"
+    a, b = tmp_path / "a.nc", tmp_path / "b.nc"
+    base.to_netcdf(a)
+    variant.to_netcdf(b)
+    out = tmp_path / "cmp"
+    assert main(["plot", str(a), str(b), "-o", str(out)]) == 0
+    assert [p.name for p in out.iterdir()] == ["compare_planetary.png"]
+    assert "wrote" in capsys.readouterr().out
+
+    import tribodyn.compare_figures as cf
+
+    drawn = {}
+    real_save = cf.save_figure
+
+    def grab(fig, path, dpi=150):
+        drawn["fig"] = fig
+        return real_save(fig, path, dpi=dpi)
+
+    monkeypatch.setattr(cf, "save_figure", grab)
+    cf.plot_planetary_comparison({str(a): base, str(b): variant}, out)
+    top = drawn["fig"].axes[0]
+    labels = [line.get_label() for line in top.get_lines()]
+    assert any("planetary_hev (lubricant.temperature = 373.15)" in s for s in labels), labels
+    mesh = [m for m in an.worst_meshes(base) if an.mesh_type(m) == "sun_planet"][0]
+    mode = str(base["mode"].values[0])
+    expected = an.envelopes(base.sortby("vehicle_speed"), mesh)["dte_peak_to_peak"].sel(mode=mode).values * 1e6
+    first = top.get_lines()[0].get_ydata()
+    np.testing.assert_allclose(first, expected, rtol=1e-12)
+    third = [l for l in top.get_lines() if "373.15" in l.get_label()][0].get_ydata()
+    np.testing.assert_allclose(third, 1.5 * expected, rtol=1e-12)
+
+    # A planetary file beside a file of another study: not compared, the hypoid path says why.
+    base.assign_attrs(study="ehl_contact").to_netcdf(tmp_path / "ehl.nc")
+    assert main(["plot", str(a), str(tmp_path / "ehl.nc"), "-o", str(out)]) == 2
+
+
+def test_one_sweep_file_over_a_case_key_is_drawn_as_a_comparison(synthetic_ds, tmp_path):
+    # `tribodyn sweep --set key=a,b` writes one file with the key as a dimension: each value is a curve.
+    pytest.importorskip("tribodyn._core")
+    import xarray as xr
+    from tribodyn.cli import main
+    from tribodyn.compare_figures import split_sweeps
+
+    base = synthetic_ds.assign_attrs(study="planetary_hev", case_source="cases/planetary_hev.toml")
+    hot = base.copy()
+    hot["dte"] = hot["dte"] * 2.0
+    swept = xr.concat([base, hot], dim=xr.DataArray([353.15, 373.15], dims="lubricant.temperature",
+                                                    name="lubricant.temperature"))
+    parts = split_sweeps({"t.nc": swept})
+    assert list(parts) == ["t.nc: lubricant.temperature = 353.15", "t.nc: lubricant.temperature = 373.15"]
+    xr.testing.assert_identical(parts["t.nc: lubricant.temperature = 373.15"]["dte"], hot["dte"].assign_coords(
+        {"lubricant.temperature": 373.15}))
+    path = tmp_path / "t.nc"
+    swept.to_netcdf(path)
+    assert main(["plot", str(path), "-o", str(tmp_path / "figs")]) == 0
+    assert [p.name for p in (tmp_path / "figs").iterdir()] == ["compare_planetary.png"]
