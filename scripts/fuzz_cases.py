@@ -34,7 +34,8 @@ def _replay_module():
 
 
 def _targets():
-    """(name, seed text, check(text, source)) for every reader fuzzed: the TOML cases and the double-helical data."""
+    """(name, seed text, check(text, source)) for every reader fuzzed: the TOML cases, the double-helical data and
+    the hypoid mesh data."""
     from tribodyn.double_helical import parse_data
 
     replay = _replay_module()
@@ -52,6 +53,21 @@ def _targets():
 
     for p in (ROOT / "cases" / "data" / "double_helical_planetary.toml", ROOT / "tests" / "data" / "double_helical_short.toml"):
         out.append((p, p.read_text(), data_accepts_or_input_error))
+
+    # The hypoid mesh data, read with the case that names it (validation reads it): mutated, written to a
+    # scratch file, and the short hypoid case validated against it.
+    import tempfile
+
+    mesh = ROOT / "cases" / "data" / "hypoid_mesh_light_truck.toml"
+    scratch = Path(tempfile.mkdtemp(prefix="tribodyn_fuzz_mesh_"))
+    case_text = (ROOT / "tests" / "data" / "hypoid_short.toml").read_text().replace(
+        "../../cases/data/hypoid_mesh_light_truck.toml", str(scratch / "mesh.toml"))
+
+    def mesh_accepts_or_input_error(text, source):
+        (scratch / "mesh.toml").write_text(text, encoding="utf-8", errors="replace")
+        replay._python_accepts_or_input_error(case_text, str(scratch / "case.toml"))
+
+    out.append((mesh, mesh.read_text(), mesh_accepts_or_input_error))
     return replay, out
 
 

@@ -185,10 +185,13 @@ def _study_of(text: str, source_name: str) -> str:
 
 
 def _read(path: Path, what: str) -> str:
+    """The file as text; InputError naming it if it is not a readable regular file of at most MAX_TEXT_BYTES
+    (the C++ reader's check: a directory, /dev/zero, a FIFO are refused before reading) or not UTF-8."""
+    data = _core.read_text_file(str(path), what)
     try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise InputError(f"{path}: cannot read {what} ({getattr(e, 'strerror', None) or e})") from None
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"{path}: cannot read {what} ({e})") from None
 
 
 def load_case(path: str | os.PathLike) -> Case:

@@ -197,6 +197,38 @@ TEST(HypoidMeshData, RangesAndConsistencyAreChecked) {
     expect_error(replace_once(ok, "schema = 2", "schema = 1"), {"schema", "regenerate"});
 }
 
+// Every problem of a file at once, a line each in line order (as CaseReader reports a case file: issue 14);
+// a value that failed is not checked again by the checks that need it (one line per problem, no cascades).
+TEST(HypoidMeshData, EveryProblemOfAFileIsReportedAtOnce) {
+    std::string t = hypoid_test_mesh_text(3e8, 1e-6, 0.02, 11, 41, kN);
+    t = replace_once(t, "sliding_y = [0, ", "sliding_y = [0.1, ");             // pair.sliding_x: |t| != 1
+    t = replace_once(t, "300000000]", "300000100]");                           // stiffness samples: not periodic
+    t = replace_once(t, "kind = \"hypoid_mesh_data\"", "kind = \"other\"");  // line 2
+    t = replace_once(t, "radius_x = [0.014999999999999999, ", "radius_x = [-1, ");  // out of range
+    std::vector<std::string> lines;
+    try {
+        MeshData::from_string(t, "bad.toml");
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        std::istringstream in(e.what());
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+    }
+    ASSERT_EQ(lines.size(), 4u) << ::testing::PrintToString(lines);
+    const char* keys[] = {"kind", "mesh.samples.stiffness", "pair.radius_x", "pair.sliding_x"};  // line order
+    int previous = 0;
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(lines[i].rfind("bad.toml:", 0), 0u) << lines[i];
+        EXPECT_NE(lines[i].find(std::string("key '") + keys[i] + "'"), std::string::npos) << lines[i];
+        const int line = std::stoi(lines[i].substr(9));
+        EXPECT_GT(line, previous) << lines[i];
+        previous = line;
+    }
+    // Several bad elements of one key: the first, and how many more.
+    std::string many = hypoid_test_mesh_text(3e8, 1e-6, 0.02, 11, 41, kN);
+    many = replace_once(many, "radius_x = [0.014999999999999999, 0.014999999999999999, ", "radius_x = [-1, -2, ");
+    expect_error(many, {"key 'pair.radius_x': element 0: -1 outside (0, 10] m (and 1 more elements)"});
+}
+
 TEST(HypoidMeshData, LightTruckSlidingDirectionsLieInTheTangentPlane) {
     // The generator's sliding directions between the table points: unit after renormalising, normal to the
     // line of action within 2e-3 (exact at the table points; linear interpolation between 49 points).

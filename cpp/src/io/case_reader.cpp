@@ -10,6 +10,7 @@
 
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/printable.hpp"
+#include "tribodyn/io/text_file.hpp"
 #include "tribodyn/io/text_limits.hpp"
 
 namespace tribodyn::io {
@@ -35,11 +36,7 @@ CaseReader::CaseReader(CaseReader&&) noexcept = default;
 CaseReader::~CaseReader() = default;
 
 CaseReader CaseReader::from_file(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(path + ": cannot open case file");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return CaseReader(ss.str(), path);
+    return CaseReader(read_text_file(path, "case file"), path);
 }
 
 CaseReader CaseReader::from_string(const std::string& text, const std::string& source) {
@@ -183,6 +180,13 @@ void CaseReader::report(const std::string& key, const std::string& message,
     record(key, message);
 }
 
+void CaseReader::report_data_problems(const std::string& key, const std::string& problems) const {
+    std::istringstream lines(problems);
+    for (std::string line; std::getline(lines, line);)
+        if (!line.empty()) record(key, line);
+    if (problems.empty()) record(key, "the data file is not valid");
+}
+
 void CaseReader::record(const std::string& key, const std::string& message) const {
     std::ostringstream s;
     s << source_;
@@ -298,6 +302,11 @@ double CaseReader::number(const KeySpec& s) {
         bad_value(s, "value " + node_text(*n) + " is out of range; expected " + describe(s));
         return stand_in_number(s);
     }
+    if (std::fpclassify(x) == FP_SUBNORMAL) {  // below 2.2e-308: no physical value, and slow (or endless) to use
+        bad_value(s, "value " + node_text(*n) + " is subnormal (below 2.2e-308); expected " + describe(s) +
+                         " of physical size (0 if it is meant to vanish)");
+        return stand_in_number(s);
+    }
     return x;
 }
 
@@ -352,6 +361,10 @@ std::vector<std::string> CaseReader::string_list(const KeySpec& s) {
         bad_value(s, node_text(*n) + " is not a non-empty list; expected " + describe(s));
         return stand_in;
     }
+    if (a->size() > max_list_entries) {
+        bad_value(s, std::to_string(a->size()) + " entries; expected at most " + std::to_string(max_list_entries));
+        return stand_in;
+    }
     std::vector<std::string> out;
     for (const auto& e : *a) {
         if (!e.is_string()) {
@@ -361,6 +374,10 @@ std::vector<std::string> CaseReader::string_list(const KeySpec& s) {
         const std::string x = e.as_string()->get();
         if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end()) {
             bad_value(s, "entry \"" + printable(x) + "\" is not allowed; expected " + describe(s));
+            return stand_in;
+        }
+        if (!s.choices.empty() && std::find(out.begin(), out.end(), x) != out.end()) {  // a choice is made once
+            bad_value(s, "entry \"" + printable(x) + "\" is given twice; expected " + describe(s) + ", each at most once");
             return stand_in;
         }
         out.push_back(x);
@@ -375,6 +392,10 @@ std::vector<double> CaseReader::number_list(const KeySpec& s) {
     const toml::array* a = n->as_array();
     if (!a) {
         bad_value(s, node_text(*n) + " is not a list; expected " + describe(s));
+        return {};
+    }
+    if (a->size() > max_list_entries) {
+        bad_value(s, std::to_string(a->size()) + " entries; expected at most " + std::to_string(max_list_entries));
         return {};
     }
     std::vector<double> out;

@@ -7,6 +7,7 @@
 
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/material_sections.hpp"
+#include "tribodyn/io/text_file.hpp"
 #include "tribodyn/studies/hypoid.hpp"
 
 namespace tribodyn::studies {
@@ -74,11 +75,12 @@ std::vector<KeySpec> make_schema() {
         real("vehicle.tyre_radius", "m", "", 0, 2, "dynamic tyre radius r_t", true),
         real("vehicle.gradient", "rad", "0.0", -0.5, 0.5, "road gradient"),
         real("vehicle.wheels_inertia", "kg m^2", "0.0", 0, 1e4, "inertia of the driven wheels, half-shafts, at the gear"),
-        real("vehicle.initial_speed", "m/s", "", 0, 100, "vehicle speed at t = 0", true),
+        real("vehicle.initial_speed", "m/s", "", 0.1, 100,
+             "vehicle speed at t = 0 (from 0.1 m/s: the transient starts in motion, the films entrained)"),
         real("simulation.duration", "s", "10.5", 0, 1e3, "length of the transient (paper: 0.5 s ramp + 10 s)", true),
         real("simulation.sample_rate", "Hz", "10000.0", 0, 1e7, "recorded samples per second", true),
         real("simulation.nominal_step", "s", "1e-3", 0, 1, "RK4 step of the rigid-driveline nominal motion", true),
-        real("simulation.rtol", "-", "1e-6", 0, 0.1, "CVODE relative tolerance", true),
+        real("simulation.rtol", "-", "1e-6", 1e-12, 0.1, "CVODE relative tolerance (1e-12: near round-off)"),
         {"tribology.friction_feedback", KeyKind::Boolean, "-",
          "flank friction forces and moments in the equations of motion (eqs. 7, 10); false: tribology after the fact",
          "true"},
@@ -116,6 +118,39 @@ std::vector<KeySpec> make_schema() {
 }
 
 const KeySpec& spec(const std::string& key) { return io::find_spec(hypoid_schema(), key); }
+
+std::string num(double x) {
+    std::ostringstream s;
+    s.precision(6);
+    s << x;
+    return s.str();
+}
+
+/// What the run will need, checked on the values read (each against the keys that set it): memory for
+/// the recorded samples and the nominal motion's table, and the start the friction loss is computed at.
+void check_run_limits(const io::CaseReader& r, const HypoidCase& c) {
+    const auto& sim = c.simulation;
+    const double samples = sim.duration_s * sim.sample_rate_Hz;
+    if (samples > kMaxHypoidSamples)
+        r.report("simulation.sample_rate",
+                 "duration x sample_rate = " + num(samples) + " samples; at most " + num(kMaxHypoidSamples) +
+                     " (about " + num(kMaxHypoidSamples * kHypoidBytesPerSample / 1e9) +
+                     " GB of results): lower simulation.sample_rate or simulation.duration",
+                 {"simulation.duration"});
+    const double steps = (sim.duration_s + 10 * sim.nominal_step_s) / sim.nominal_step_s;
+    if (steps >= 1e7)
+        r.report("simulation.nominal_step",
+                 num(sim.nominal_step_s) + " s gives " + num(steps) + " steps of the nominal motion over " +
+                     "simulation.duration; expected fewer than 1e7 (a larger step)",
+                 {"simulation.duration"});
+    // The torque at t = 0 is the initial one, or the final one without a ramp (EngineTorque::mean).
+    const std::string start_torque = c.engine.ramp_time_s > 0 ? "engine.initial_torque" : "engine.final_torque";
+    if (c.friction_feedback && !(c.engine.mean(0.0) > 0))
+        r.report(start_torque,
+                 "0 N m at t = 0 with tribology.friction_feedback = true: expected > 0 (the friction loss of the "
+                 "start is evaluated at this torque)",
+                 {"tribology.friction_feedback", "engine.ramp_time"});
+}
 }  // namespace
 
 const std::vector<KeySpec>& hypoid_schema() {
@@ -134,14 +169,18 @@ HypoidCase read_hypoid_case(io::CaseReader& r) {
     std::filesystem::path data = r.string(spec("mesh.data"));
     if (data.is_relative()) data = std::filesystem::path(c.source_name).parent_path() / data;
     c.mesh_data_path = data.string();
-    if (r.valid({"mesh.data"})) {
-        std::ifstream mesh_file(c.mesh_data_path);
-        if (!mesh_file.good()) r.report("mesh.data", "cannot open mesh data file '" + c.mesh_data_path + "'");
-        c.mesh_data_text.assign(std::istreambuf_iterator<char>(mesh_file), std::istreambuf_iterator<char>());
-    }
-
     c.pair_interpolation = hypoid::pair_interpolation_from_name(r.string(spec("mesh.interpolation")),
                                                                 "mesh.interpolation");
+    if (r.valid({"mesh.data", "mesh.interpolation"})) {
+        // Read and checked with the case (validation sees every problem a run would), a line per problem.
+        try {
+            c.mesh_data_text = io::read_text_file(c.mesh_data_path, "the mesh data file");
+            c.mesh_data = std::make_shared<const hypoid::MeshData>(
+                hypoid::MeshData::from_string(c.mesh_data_text, c.mesh_data_path, c.pair_interpolation));
+        } catch (const InputError& e) {
+            r.report_data_problems("mesh.data", e.what());
+        }
+    }
     auto& d = c.design;
     d.torsional_only = r.string(spec("model.type")) == "torsional";
     auto& v = c.vehicle;
@@ -182,9 +221,9 @@ HypoidCase read_hypoid_case(io::CaseReader& r) {
         b->axial_contact_constant = N(p + "axial_contact_constant");
         b->axial_preload_m = N(p + "axial_preload");
     }
-    if (c.simulation.duration_s * c.simulation.sample_rate_Hz > 5e7)
-        r.report("simulation.sample_rate", "duration x sample_rate exceeds 5e7 samples", {"simulation.duration"});
+    check_run_limits(r, c);
     r.reject_unknown_keys(hypoid_schema());
+    if (r.clean()) check_hypoid_case_builds(c);  // what the model's builders check, before any run
     return c;
 }
 

@@ -21,9 +21,10 @@ struct Built {
 Built build(const HypoidCase& c) {
     Built b{{}, c.design, nullptr, hypoid::PointContactModel(c.lubricant, c.solid, c.solid, c.roughness,
                                                                  c.inlet_thermal_reduction)};
-    // The text read with the case: the results keep exactly the data the run used (no second read of the file).
-    auto data = std::make_shared<const hypoid::MeshData>(
-        hypoid::MeshData::from_string(c.mesh_data_text, c.mesh_data_path, c.pair_interpolation));
+    // The data read with the case: the results keep exactly the data the run used (no second read of the file).
+    auto data = c.mesh_data ? c.mesh_data
+                            : std::make_shared<const hypoid::MeshData>(hypoid::MeshData::from_string(
+                                  c.mesh_data_text, c.mesh_data_path, c.pair_interpolation));
     b.design.extra_gear_inertia_kg_m2 = hypoid::vehicle_inertia_at_gear(c.vehicle, c.wheels_inertia_kg_m2);
     const double ratio = data->ratio();
     if (c.friction_feedback)  // the nominal motion carries the mean friction loss at the start
@@ -57,6 +58,14 @@ Eigen::VectorXd static_start(Built& b) {
     return q;
 }
 }  // namespace
+
+void check_hypoid_case_builds(const HypoidCase& c) {
+    try {
+        build(c);
+    } catch (const InputError& e) {  // a check the case reader lacks: the file at least is named
+        throw InputError(c.source_name + ": the case's values are rejected by the model: " + e.what());
+    }
+}
 
 hypoid::HypoidModel build_hypoid_case_model(const HypoidCase& c, Eigen::VectorXd* q0) {
     Built b = build(c);

@@ -5,6 +5,7 @@
 // reported at once: a value that cannot be read is recorded and replaced by a stand-in (its default, or a
 // value in its range) so that reading goes on; checks on a failed value are skipped (no cascades); the
 // reader's last call, reject_unknown_keys(), throws one InputError listing every problem, a line each.
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <set>
@@ -14,6 +15,9 @@
 namespace toml { inline namespace v3 { class table; class node; } }
 
 namespace tribodyn::io {
+
+/// Entries a list key may have (a choice list: each choice at most once); no case needs more.
+inline constexpr std::size_t max_list_entries = 10000;
 
 enum class KeyKind { Number, Integer, String, Boolean, StringList, NumberList };
 
@@ -53,6 +57,9 @@ public:
     /// that could not be read would only repeat that problem.
     void report(const std::string& key, const std::string& message,
                 const std::vector<std::string>& depends_on = {}) const;
+    /// Records each problem of a data file that `key` names (an InputError's lines, "data:line: key '...': ...")
+    /// as "file:line: key 'k': <that line>", so that a line names both files and both keys; `key` then failed.
+    void report_data_problems(const std::string& key, const std::string& problems) const;
     /// report(), then InputError listing every problem so far (a check after which reading cannot go on).
     [[noreturn]] void fail(const std::string& key, const std::string& message,
                            const std::vector<std::string>& depends_on = {}) const;

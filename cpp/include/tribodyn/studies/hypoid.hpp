@@ -11,6 +11,7 @@
 // dynamics <-> tribology iteration; `tribology.friction_feedback = false` gives the one-way coupling.
 #include <Eigen/Dense>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct HypoidCase {
     std::string title, source_name, text;
     std::string mesh_data_path;            ///< resolved (relative paths: to the case file's folder)
     std::string mesh_data_text;            ///< the mesh data file's text as read with the case (kept in the results)
+    std::shared_ptr<const hypoid::MeshData> mesh_data;  ///< parsed and checked from mesh_data_text with the case
     hypoid::PairInterpolation pair_interpolation = hypoid::PairInterpolation::MonotoneCubic;
     hypoid::HypoidDesign design;
     hypoid::EngineTorque engine;
@@ -48,6 +50,11 @@ struct HypoidCase {
     bool inlet_thermal_reduction = false;  ///< Gupta et al. (1992) factor on the Chittenden films
     HypoidSimulation simulation;
 };
+
+/// Recorded samples (duration x sample_rate) a case may ask for, and the memory one takes in the run (the
+/// trajectory's positions and speeds and the results' per-sample arrays, ~60 doubles).
+inline constexpr double kMaxHypoidSamples = 1e7;
+inline constexpr double kHypoidBytesPerSample = 480;
 
 const std::vector<io::KeySpec>& hypoid_schema();
 HypoidCase read_hypoid_case(io::CaseReader& reader);
@@ -69,6 +76,10 @@ struct HypoidResult {
     dynamics::IntegratorStats stats;
     double wall_time_s = 0.0;
 };
+
+/// InputError "file: ..." if the model's builders reject the case (they check what the reader may not);
+/// read_hypoid_case calls it on a case without other problems, so validation sees it.
+void check_hypoid_case_builds(const HypoidCase& c);
 
 /// Builds the model of a case (exposed for modal analysis and tests); also returns the static start state.
 hypoid::HypoidModel build_hypoid_case_model(const HypoidCase& c, Eigen::VectorXd* q0 = nullptr);
