@@ -117,6 +117,7 @@ studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
         std::cout << o.case_path << ": valid (hypoid: " << c.simulation.duration_s << " s transient)\n";
         return {};
     }
+    app::check_output_path(o.out_path, {o.case_path, c.mesh_data_path});
     app::Progress bar("hypoid transient", "s simulated", c.simulation.duration_s, o.quiet);
     const auto res = studies::run_hypoid_case(c, [&](double f) { bar.set(f * c.simulation.duration_s); });
     return studies::hypoid_result_set(c, res, kProducer);
@@ -152,12 +153,13 @@ int run(const Options& o) {
                             false, false, {"planetary_hev", "hypoid", "ehl_contact", "double_helical_planetary"}};
     const std::string name = r.string(study);
     r.throw_problems();   // the study chooses the schema: nothing else can be read without it
+    if (!o.validate_only) app::check_output_path(o.out_path, {o.case_path});  // before the run, not after it
     const studies::ResultSet results = name == "planetary_hev" ? run_planetary(r, o)
                                        : name == "hypoid"      ? run_hypoid(r, o)
                                        : name == "ehl_contact" ? run_ehl_contact(r, o)
                                                                : run_double_helical(r, o);
     if (o.validate_only) return 0;
-    app::write_result_file(o.out_path, results);
+    app::write_result_file(o.out_path, results, {o.case_path});
     if (!o.quiet) {   // on stdout, as `tribodyn run` prints them (progress and errors go to stderr)
         if (const std::string summary = app::summary_report(results); !summary.empty()) std::cout << summary << "\n";
         std::cout << "wrote " << o.out_path << "\n";

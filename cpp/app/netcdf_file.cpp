@@ -1,7 +1,14 @@
 #include "netcdf_file.hpp"
 
+#include <fcntl.h>
 #include <netcdf.h>
+#include <netcdf_mem.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 
 namespace tribodyn::app {
@@ -9,11 +16,11 @@ namespace tribodyn::app {
 std::string netcdf_library_version() { return nc_inq_libvers(); }
 
 NetcdfFile::NetcdfFile(const std::string& path) : path_(path) {
-    check(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id_), "nc_create");
+    check(nc_create_mem(path.c_str(), NC_NETCDF4, 1 << 20, &id_), "nc_create_mem");
 }
 
 NetcdfFile::~NetcdfFile() {
-    if (id_ >= 0) nc_close(id_);
+    if (id_ >= 0) nc_abort(id_);  // not closed: a call failed; the file in memory is discarded
 }
 
 void NetcdfFile::check(int status, const std::string& what) const {
@@ -83,11 +90,32 @@ int NetcdfFile::write_strings(const std::string& name, const std::vector<int>& d
 }
 
 void NetcdfFile::close() {
-    if (id_ >= 0) {
-        const int id = id_;
-        id_ = -1;
-        check(nc_close(id), "nc_close");
+    if (id_ < 0) return;
+    const int id = id_;
+    id_ = -1;
+    NC_memio image{};
+    check(nc_close_memio(id, &image), "nc_close_memio");
+    const std::unique_ptr<void, void (*)(void*)> owned(image.memory, std::free);
+    // Plain POSIX writes: a full disk (ENOSPC) or any error is reported here, the file left for the caller
+    // to remove. Not HDF5's own writes: HDF5 1.10 hitting a full disk leaves a file it cannot close, and
+    // crashes at exit closing it (SIGSEGV after the error line; measured in issue 14).
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) throw std::runtime_error(path_ + ": cannot create the file (" + std::strerror(errno) + ")");
+    const char* p = static_cast<const char*>(image.memory);
+    size_t left = image.size;
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int err = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            throw std::runtime_error(path_ + ": write failed (" + std::strerror(err) + ")");
+        }
+        p += n;
+        left -= size_t(n);
     }
+    if (::fsync(fd) != 0 || ::close(fd) != 0)  // NFS and some file systems report a full disk only here
+        throw std::runtime_error(path_ + ": write failed (" + std::strerror(errno) + ")");
 }
 
 }  // namespace tribodyn::app

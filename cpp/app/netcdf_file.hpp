@@ -1,6 +1,8 @@
 #pragma once
 // Minimal checked wrapper over the netCDF-4 C API for writing result files. Every call is checked;
-// a failure throws std::runtime_error naming the call and the variable.
+// a failure throws std::runtime_error naming the call and the variable. The file is built in memory and
+// written out by close() with plain writes, so that a full disk is an error like any other (HDF5's own
+// writes failing on a full disk crash the process at exit).
 #include <string>
 #include <vector>
 
@@ -11,7 +13,7 @@ std::string netcdf_library_version();
 
 class NetcdfFile {
 public:
-    explicit NetcdfFile(const std::string& path);  ///< creates (clobbers) a netCDF-4 file
+    explicit NetcdfFile(const std::string& path);  ///< a netCDF-4 file in memory, written to path by close()
     ~NetcdfFile();
     NetcdfFile(const NetcdfFile&) = delete;
     NetcdfFile& operator=(const NetcdfFile&) = delete;

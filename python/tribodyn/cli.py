@@ -10,6 +10,10 @@ def _run(args) -> int:
     import tribodyn
 
     case = tribodyn.load_case(args.case)
+    inputs = input_files(case)
+    from tribodyn.output_path import check_output_path
+
+    check_output_path(args.output, inputs)   # before the run, not after it
     if args.executor == "process":   # the default pool; -j also sets an [ehl] case's C++ threads
         ds = tribodyn.run(case, progress=not args.quiet, workers=args.workers)
     else:
@@ -20,7 +24,7 @@ def _run(args) -> int:
             ds = tribodyn.run(case, executor=executor, progress=not args.quiet)
         finally:
             close()
-    out = tribodyn.save(ds, args.output)
+    out = tribodyn.save(ds, args.output, inputs)
     if not args.quiet:
         from tribodyn.summary import report
 
@@ -31,6 +35,15 @@ def _run(args) -> int:
             if not args.quiet:
                 print(f"wrote {p}")
     return 0
+
+
+def input_files(case) -> list[str]:
+    """The files a case is read from (its file, a Python case's DATA, a hypoid case's mesh data): never
+    overwritten by results."""
+    files = [case.source_name, case.data_source]
+    if case.study == "hypoid":
+        files.append(case.compiled().mesh_data_path)
+    return [f for f in files if f]
 
 
 def _plot_any(ds, outdir, args):
@@ -186,6 +199,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tribodyn: interrupted; no results file was written", file=sys.stderr)
         return 130
+    except OSError as e:   # a results file that could not be written (a full disk): one line, nothing replaced
+        print(f"tribodyn: error: {e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -49,20 +49,6 @@ def parse_set(option: str) -> tuple[str, list]:
     return key.strip(), [parse_value(v) for v in split_values(values)]
 
 
-def check_output(output: str, case: str) -> None:
-    """InputError if writing `output` would destroy something: the case file, a folder, a device."""
-    from pathlib import Path
-
-    from tribodyn import InputError
-
-    out = Path(output)
-    if out.exists():
-        if out.resolve() == Path(case).resolve():
-            raise InputError(f"-o {output}: is the case file; give another name for the results")
-        if not out.is_file():
-            raise InputError(f"-o {output}: exists and is not a regular file (a folder or device); give a file name")
-
-
 def add_executor_options(p) -> None:
     p.add_argument("--executor", choices=["process", "serial", "dask"], default="process",
                    help="where tasks run: a local process pool (default), this process, or Dask")
@@ -114,7 +100,11 @@ def _sweep_command(args) -> int:
     if not args.set:
         raise tribodyn.InputError("tribodyn sweep: give at least one --set KEY=V1,V2,...")
     values = dict(parse_set(s) for s in args.set)
-    check_output(args.output, args.case)
+    from tribodyn.cli import input_files
+    from tribodyn.output_path import check_output_path
+
+    inputs = input_files(tribodyn.load_case(args.case))
+    check_output_path(args.output, inputs)   # before the sweep, not after it
     store = args.store or f"{args.output}.points"
     executor, close = executor_from_args(args)
     try:
@@ -126,7 +116,7 @@ def _sweep_command(args) -> int:
 
     try:
         with deferred():
-            out = tribodyn.save(ds, args.output)
+            out = tribodyn.save(ds, args.output, inputs)
     except OSError as e:
         raise tribodyn.InputError(f"-o {args.output}: cannot write the results ({e.strerror or e})") from None
     failed = int(ds.attrs["sweep_failed"])

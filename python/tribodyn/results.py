@@ -25,18 +25,47 @@ def _current_umask() -> int:
     return mask
 
 
-def save(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+def _full_disk_note(path: Path) -> str:
+    """"; only N bytes are free on its file system" when path's folder has less than 1 MiB free: netCDF-4
+    reports a full disk as "Permission denied"."""
+    try:
+        st = os.statvfs(path.parent)
+    except OSError:
+        return ""
+    free = st.f_bavail * st.f_frsize
+    return f"; only {free} bytes are free on its file system" if free < 1 << 20 else ""
+
+
+def _inputs_of(ds: xr.Dataset) -> list[str]:
+    """The files a results Dataset says it was made from (protected from being overwritten by it)."""
+    return [str(ds.attrs[k]) for k in ("case_source", "case_data_source") if ds.attrs.get(k)]
+
+
+def save(ds: xr.Dataset, path: str | os.PathLike, inputs=()) -> Path:
     """Write ds to path atomically: a temporary file in the same folder, then os.replace, so an
     interrupted or failed write never leaves a truncated results file behind. Compressed (COMPRESSION);
-    the file's mode is the one the umask gives a new file (0644 with the usual 022), as for any file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".partial", dir=path.parent)
+    the file's mode is the one the umask gives a new file (0644 with the usual 022), as for any file.
+    Refused (InputError, nothing written) when check_output_path() refuses path (`inputs` and the case and
+    data files ds names are protected); a failed write (a full disk) is an OSError naming the file."""
+    from . import InputError
+
+    from .output_path import check_output_path
+
+    path = check_output_path(path, [*inputs, *_inputs_of(ds)])
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".partial", dir=path.parent)
+    except OSError as e:
+        raise InputError(f"-o {path}: cannot write there ({e.strerror or e})") from None
     os.close(fd)
     try:
         ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_compression(ds))
         os.chmod(tmp, 0o666 & ~_current_umask())   # mkstemp made it 0600
         os.replace(tmp, path)
+    except (OSError, RuntimeError) as e:   # netCDF4 reports a full disk as RuntimeError or OSError
+        Path(tmp).unlink(missing_ok=True)
+        raise OSError(f"{path}: the results file could not be written ({getattr(e, 'strerror', None) or e})"
+                      f"{_full_disk_note(path)}; nothing was replaced") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

@@ -131,16 +131,8 @@ def test_solver_error_exits_3_names_the_point_and_keeps_the_old_file(app, tmp_pa
     assert not list(tmp_path.glob("*.partial"))
 
 
-def test_results_are_written_atomically(app, tmp_path):
-    # The finished temporary file cannot be renamed over the target (a folder): the run fails with a
-    # one-line message and leaves neither a partial file nor a changed target behind.
-    target = tmp_path / "taken"
-    target.mkdir()
-    (target / "keep").write_text("x")
-    r = run_app(app, BALL, target)
-    assert r.returncode == 1 and r.stderr.count("\n") == 1, r.stderr
-    assert [p.name for p in target.iterdir()] == ["keep"]
-    assert not list(tmp_path.glob("*.partial"))
+# Atomic writing (a write that fails leaves the old file and no partial file) and a folder as -o: in
+# test_output_guards.py, for both front ends.
 
 
 def test_validate_reports_every_study(app):
