@@ -4,7 +4,7 @@
 // data file's coupled nominal point and speed / torque sweeps with the analytical contact model). A run ends with the
 // study's summary table and warnings on stdout (as `tribodyn run`; none with --quiet). Exit codes: 0 done, 2 bad
 // input or usage (file:line: key ..., a line per problem of the case file), 3 solver failure (reason and where),
-// 1 anything else.
+// 130 / 143 interrupted by Ctrl-C / SIGTERM (at the next progress report; no results file written), 1 anything else.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "interrupts.hpp"
 #include "netcdf_file.hpp"
 #include "progress.hpp"
 #include "result_file.hpp"
@@ -87,6 +88,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
         studies::for_each_point(
             nm, o.threads,
             [&](size_t m) {
+                app::stop_if_interrupted();
                 try {
                     const auto chain = studies::run_planetary_hev_mode(c, c.modes[m]);
                     for (size_t i = 0; i < nv; ++i) points[m * nv + i] = studies::planetary_hev_point_results(chain[i]);
@@ -100,6 +102,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
     studies::for_each_point(
         n, o.threads,
         [&](size_t i) {
+            app::stop_if_interrupted();  // the points not started yet are not started
             try {
                 points[i] = studies::planetary_hev_point_results(
                     studies::run_planetary_hev_point(c, c.modes[i / nv], c.speeds_m_s[i % nv]));
@@ -190,7 +193,11 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        tribodyn::app::catch_interrupts();
         return run(o);
+    } catch (const tribodyn::app::Interrupted& e) {
+        std::cerr << "tribodyn-run: " << e.what() << "; no results file was written\n";
+        return e.exit_code();
     } catch (const tribodyn::InputError& e) {
         // Every problem of a case file, a line each (file:line: key ...).
         std::istringstream problems(e.what());

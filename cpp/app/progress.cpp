@@ -1,5 +1,7 @@
 #include "progress.hpp"
 
+#include "interrupts.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -22,6 +24,7 @@ Progress::Progress(std::string what, std::string unit, double total, bool quiet,
       quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
 
 void Progress::set(double done) {
+    stop_if_interrupted();  // a report is a safe point to stop at (quiet or not)
     if (quiet_) return;
     const double percent = total_ > 0 ? 100.0 * done / total_ : 100.0;
     const bool finished = done >= total_;

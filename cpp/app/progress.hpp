@@ -10,7 +10,8 @@ namespace tribodyn::app {
 class Progress {
 public:
     Progress(std::string what, std::string unit, double total, bool quiet, double step_percent = 5.0);
-    /// Absolute progress in the unit of total (points done, seconds simulated).
+    /// Absolute progress in the unit of total (points done, seconds simulated); throws Interrupted after
+    /// Ctrl-C or SIGTERM (interrupts.hpp).
     void set(double done);
 
 private:

@@ -45,6 +45,16 @@ py::dict hypoid_result_dict(const HypoidResult& r) {
     return d;
 }
 
+// The transient's progress reports (~1 % of it each) as safe points: Ctrl-C or SIGTERM (their Python handlers
+// run in the main thread) or an exception `progress` raises ends the run there, not when it is over.
+std::function<void(double)> interruptible(py::object progress) {
+    return [progress = std::move(progress)](double fraction) {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        if (!progress.is_none()) progress(fraction);
+    };
+}
+
 // The study's equations as y' = f(t, y), y = [q_free; v_free] (perturbation coordinates about the nominal
 // motion), for integrator baselines (benchmarks/hypoid: SciPy solve_ivp on the same right-hand side).
 class HypoidOde {
@@ -124,12 +134,7 @@ void expose_hypoid(py::module_& m) {
     m.def(
         "run_hypoid_case_results",
         [](const HypoidCase& c, const py::object& progress) {
-            std::function<void(double)> report;
-            if (!progress.is_none())
-                report = [&progress](double fraction) {
-                    py::gil_scoped_acquire gil;  // an exception it raises (Ctrl-C) ends the run
-                    progress(fraction);
-                };
+            const auto report = interruptible(progress);  // made and destroyed with the GIL held
             HypoidResult r;
             {
                 py::gil_scoped_release release;
@@ -140,14 +145,16 @@ void expose_hypoid(py::module_& m) {
         "case"_a, "progress"_a = py::none(),
         "Run the transient and return its results layout (the one tribodyn-run writes; "
         "tribodyn.results.dataset_from_result_set makes the Dataset): dims time, dof, pair; units in attrs. "
-        "progress: None or a callable(fraction of the simulated time done, 0-1), called up to ~100 times.");
+        "progress: None or a callable(fraction of the simulated time done, 0-1), called up to ~100 times; "
+        "Ctrl-C takes effect at these reports (KeyboardInterrupt), not only when the run ends.");
     m.def(
         "run_hypoid_case",
         [](const HypoidCase& c) {
+            const auto report = interruptible(py::none());
             HypoidResult r;
             {
                 py::gil_scoped_release release;  // long solve: other Python threads may run
-                r = studies::run_hypoid_case(c);
+                r = studies::run_hypoid_case(c, report);
             }
             return hypoid_result_dict(r);
         },
