@@ -4,7 +4,7 @@
 // data file's coupled nominal point and speed / torque sweeps with the analytical contact model). A run ends with the
 // study's summary table and warnings on stdout (as `tribodyn run`; none with --quiet). Exit codes: 0 done, 2 bad
 // input or usage (file:line: key ..., a line per problem of the case file), 3 solver failure (reason and where),
-// 1 anything else.
+// 130 / 143 interrupted by Ctrl-C / SIGTERM (at the next progress report; no results file written), 1 anything else.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "interrupts.hpp"
 #include "netcdf_file.hpp"
 #include "progress.hpp"
 #include "result_file.hpp"
@@ -87,6 +88,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
         studies::for_each_point(
             nm, o.threads,
             [&](size_t m) {
+                app::stop_if_interrupted();
                 try {
                     const auto chain = studies::run_planetary_hev_mode(c, c.modes[m]);
                     for (size_t i = 0; i < nv; ++i) points[m * nv + i] = studies::planetary_hev_point_results(chain[i]);
@@ -100,6 +102,7 @@ studies::ResultSet run_planetary(io::CaseReader& r, const Options& o) {
     studies::for_each_point(
         n, o.threads,
         [&](size_t i) {
+            app::stop_if_interrupted();  // the points not started yet are not started
             try {
                 points[i] = studies::planetary_hev_point_results(
                     studies::run_planetary_hev_point(c, c.modes[i / nv], c.speeds_m_s[i % nv]));
@@ -117,6 +120,7 @@ studies::ResultSet run_hypoid(io::CaseReader& r, const Options& o) {
         std::cout << o.case_path << ": valid (hypoid: " << c.simulation.duration_s << " s transient)\n";
         return {};
     }
+    app::check_output_path(o.out_path, {o.case_path, c.mesh_data_path});
     app::Progress bar("hypoid transient", "s simulated", c.simulation.duration_s, o.quiet);
     const auto res = studies::run_hypoid_case(c, [&](double f) { bar.set(f * c.simulation.duration_s); });
     return studies::hypoid_result_set(c, res, kProducer);
@@ -152,12 +156,13 @@ int run(const Options& o) {
                             false, false, {"planetary_hev", "hypoid", "ehl_contact", "double_helical_planetary"}};
     const std::string name = r.string(study);
     r.throw_problems();   // the study chooses the schema: nothing else can be read without it
+    if (!o.validate_only) app::check_output_path(o.out_path, {o.case_path});  // before the run, not after it
     const studies::ResultSet results = name == "planetary_hev" ? run_planetary(r, o)
                                        : name == "hypoid"      ? run_hypoid(r, o)
                                        : name == "ehl_contact" ? run_ehl_contact(r, o)
                                                                : run_double_helical(r, o);
     if (o.validate_only) return 0;
-    app::write_result_file(o.out_path, results);
+    app::write_result_file(o.out_path, results, {o.case_path});
     if (!o.quiet) {   // on stdout, as `tribodyn run` prints them (progress and errors go to stderr)
         if (const std::string summary = app::summary_report(results); !summary.empty()) std::cout << summary << "\n";
         std::cout << "wrote " << o.out_path << "\n";
@@ -188,7 +193,11 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        tribodyn::app::catch_interrupts();
         return run(o);
+    } catch (const tribodyn::app::Interrupted& e) {
+        std::cerr << "tribodyn-run: " << e.what() << "; no results file was written\n";
+        return e.exit_code();
     } catch (const tribodyn::InputError& e) {
         // Every problem of a case file, a line each (file:line: key ...).
         std::istringstream problems(e.what());
