@@ -32,13 +32,19 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# FFTW3 (Debian libfftw3-dev) for the EHL DC-FFT deformation; its threads library for SolverOptions::threads.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW3_THREADS_LIBRARY NAMES fftw3_threads HINTS ${FFTW3_LIBRARY_DIRS} REQUIRED)
+find_package(Threads REQUIRED)
 
 # One library holds every area; each area is a folder of sources (cpp/src/<area>/*.cpp).
 file(GLOB_RECURSE TRIBODYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/src/*.cpp)
 add_library(tribodyn STATIC ${TRIBODYN_SOURCES})
 target_include_directories(tribodyn PUBLIC ${PROJECT_SOURCE_DIR}/cpp/include)
 target_link_libraries(tribodyn PUBLIC Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial
-  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint tomlplusplus::tomlplusplus)
+  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint tomlplusplus::tomlplusplus
+  ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3 Threads::Threads)
 target_compile_definitions(tribodyn PUBLIC TRIBODYN_VERSION="${PROJECT_VERSION}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # Aggregates with default member initializers are used on purpose (KeySpec rows, option structs).

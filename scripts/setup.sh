@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything tribodyn needs on a Debian machine, as root or as a user with sudo:
 #   1. Debian packages: Python (with venv and headers), the build tools and the C++ libraries (Eigen,
-#      SUNDIALS, toml++, GoogleTest, netCDF) — only when one is missing, so a second run is quick;
+#      SUNDIALS, toml++, GoogleTest, netCDF, FFTW3) — only when one is missing, so a second run is quick;
 #   2. a virtual environment in the checkout (.venv, or $TRIBODYN_VENV) — Debian's Python refuses pip
 #      into the system (PEP 668), and a venv touches nothing outside this folder;
 #   3. the package built from this checkout into it: .venv/bin/tribodyn and .venv/bin/tribodyn-run.
@@ -12,7 +12,7 @@ venv="${TRIBODYN_VENV:-.venv}"
 say() { echo "setup: $*"; }
 
 packages=(python3 python3-venv python3-dev build-essential cmake ninja-build pkg-config
-          libeigen3-dev libsundials-dev libtomlplusplus-dev libgtest-dev libnetcdf-dev)
+          libeigen3-dev libsundials-dev libtomlplusplus-dev libgtest-dev libnetcdf-dev libfftw3-dev)
 if command -v apt-get >/dev/null; then
   missing=()
   for p in "${packages[@]}"; do
@@ -29,7 +29,7 @@ if command -v apt-get >/dev/null; then
     $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
   fi
 else
-  say "no apt-get: install by hand Python 3.11+ (venv, headers), CMake, Ninja, a C++17 compiler, Eigen, SUNDIALS, toml++, GoogleTest, netCDF"
+  say "no apt-get: install by hand Python 3.11+ (venv, headers), CMake, Ninja, a C++17 compiler, Eigen, SUNDIALS, toml++, GoogleTest, netCDF, FFTW3"
 fi
 
 python="${PYTHON:-python3}"

@@ -16,6 +16,7 @@
 #include "progress.hpp"
 #include "result_file.hpp"
 #include "summary.hpp"
+#include "tribodyn/ehl/fftw_plans.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/case_reader.hpp"
 #include "tribodyn/studies/double_helical_results.hpp"
@@ -182,6 +183,7 @@ int main(int argc, char** argv) {
             std::cout << "tribodyn-run " << tribodyn::version() << "\n";
             if (o.version) {
                 for (const auto& [name, v] : tribodyn::build_dependencies()) std::cout << "  " << name << "  " << v << "\n";
+                std::cout << "  FFTW  " << tribodyn::ehl::fftw_library_version() << "\n";
                 std::cout << "  netCDF-C  " << tribodyn::app::netcdf_library_version() << "\n";
             } else {
                 std::cout << kUsage;

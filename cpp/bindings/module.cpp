@@ -1,6 +1,7 @@
 #include <pybind11/stl.h>
 
 #include "expose.hpp"
+#include "tribodyn/ehl/fftw_plans.hpp"
 #include "tribodyn/version.hpp"
 
 PYBIND11_MODULE(_core, m) {
@@ -8,6 +9,7 @@ PYBIND11_MODULE(_core, m) {
     m.attr("__version__") = TRIBODYN_VERSION;
     m.def("build_dependencies", [] {
         auto d = tribodyn::build_dependencies();
+        d.emplace_back("FFTW", tribodyn::ehl::fftw_library_version());  // the EHL DC-FFT (linked at run time)
         d.emplace_back("pybind11", PYBIND11_TOSTRING(PYBIND11_VERSION_MAJOR) "." PYBIND11_TOSTRING(
                                        PYBIND11_VERSION_MINOR) "." PYBIND11_TOSTRING(PYBIND11_VERSION_PATCH));
         return d;

@@ -1,4 +1,4 @@
-// Isothermal Newtonian point-contact EHL solver (FMG/FAS multigrid, DC-FFT deformation).
+// Isothermal Newtonian point-contact EHL solver (FMG/FAS multigrid, DC-FFT deformation with FFTW3).
 // Independent references (sources and tolerances at each test):
 //  - Hertz (1881) dry contact, via tribology::hertz_point_contact (itself checked against Johnson 1985).
 //  - Nijenbanning, Venner & Moes (1994), Wear 176:217: curve fit of numerical central films (formulas.md).
@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tribodyn/errors.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
@@ -85,6 +86,28 @@ TEST(EhlSolver, CircularAgainstHamrockDowson) {
     }
 }
 
+TEST(EhlSolver, GridOfNoPowerOfTwoConvergesAndMatchesHamrockDowson) {
+    // coarse_intervals_x = 40 (5 x 2^3): the finest grid is 161 x 137 nodes, neither 2^k + 1, and its DC-FFT
+    // transforms are 320 x 280 (padded from 2 x 136). Same reference and tolerances as CircularAgainstHamrockDowson
+    // (Hamrock & Dowson 1977, 15 % hc, 20 % hmin); converged = the finest residual reached its truncation error
+    // (SolverOptions::residual_fraction = 1) with the load balanced (expect_physical).
+    GridOptions g;
+    g.levels = 3;
+    g.coarse_intervals_x = 40;
+    const PointContactInput in = moes_case(20.0, 10.0, 1.0, true);
+    const PointContactResult r = solve_point_contact(in, g);
+    ASSERT_EQ(r.nx, 161);
+    ASSERT_EQ(r.ny, 137);
+    expect_physical(r, in);
+    EXPECT_GT(r.stats.cycles_on_finest, 0);
+    EXPECT_LE(r.stats.final_residual, r.stats.truncation_error);
+    const double um = 0.5 * (in.speed_1_m_s + in.speed_2_m_s);
+    const double hc = tribology::hamrock_dowson_central_film_m(in.load_N, um, kEta, kAlpha, kE, kRx, 1.0339);
+    const double hm = tribology::hamrock_dowson_minimum_film_m(in.load_N, um, kEta, kAlpha, kE, kRx, 1.0339);
+    EXPECT_NEAR(r.central_film_m / hc, 1.0, 0.15);
+    EXPECT_NEAR(r.minimum_film_m / hm, 1.0, 0.20);
+}
+
 TEST(EhlSolver, DryLimitApproachesHertz) {
     // Reference: Hertz. As M grows at fixed L the EHL pressure tends to the Hertz ellipsoid: the centre
     // pressure tends to p_h (measured 0.986, 0.994, 0.997 at M = 200, 500, 1000) and the pressurised
@@ -133,6 +156,38 @@ TEST(EhlSolver, SecondOrderGridConvergence) {
     EXPECT_LT(std::abs(pc[0] - pc[1]) / pc[2], 0.01);
     EXPECT_LT(std::abs(pc[1] - pc[2]) / pc[2], 0.01);
     EXPECT_LT(std::abs(hc[2] - hc[1]) / hc[2], 0.01);  // 257 nodes: within 1 % of the 129-node value
+}
+
+TEST(EhlSolver, GridOfThreeTimesAPowerOfTwoLiesWithinTheGridConvergenceOfItsNeighbours) {
+    // FFTW takes any transform length, so coarse_intervals_x need not be a power of two: 48 x 2^2 + 1 = 193
+    // nodes (3 2^6 + 1) between 129 and 257 (32 x 2^2 + 1, 32 x 2^3 + 1). The central and minimum films
+    // converge monotonically at about second order (SecondOrderGridConvergence), so the 193-node films
+    // must lie between the neighbours' and within 25 % of their difference of the second-order
+    // interpolation f(n) = f_inf - C / (n - 1)^2 through them (the measured order is 1.8, not 2).
+    // side_margin 1.6: the three grids cover the same y span, +-2.625 Hertz half-widths (21 coarse intervals
+    // of 1/8 at 48, 14 of 3/16 at 32), so that only the spacing differs.
+    const PointContactInput in = moes_case(20.0, 10.0, 1.0, false);
+    auto solve = [&](int coarse, int levels) {
+        GridOptions g;
+        g.coarse_intervals_x = coarse;
+        g.levels = levels;
+        g.side_margin = 1.6;
+        return solve_point_contact(in, g);
+    };
+    const PointContactResult a = solve(32, 3), m = solve(48, 3), b = solve(32, 4);
+    ASSERT_EQ(m.nx, 193);
+    ASSERT_EQ(m.ny, 169);
+    ASSERT_EQ(a.ny, 113);
+    ASSERT_EQ(b.ny, 225);
+    auto check = [](double fa, double fm, double fb, const char* what) {
+        const double ia = 1.0 / (128.0 * 128.0), im = 1.0 / (192.0 * 192.0), ib = 1.0 / (256.0 * 256.0);
+        const double predicted = fb + (fa - fb) * (im - ib) / (ia - ib);
+        EXPECT_GT((fm - fa) * (fb - fm), 0.0) << what << ": " << fa << " " << fm << " " << fb;
+        EXPECT_LT(std::abs(fm - predicted), 0.25 * std::abs(fb - fa)) << what << ": predicted " << predicted << ", got " << fm;
+    };
+    check(a.central_film_m, m.central_film_m, b.central_film_m, "central film");
+    check(a.minimum_film_m, m.minimum_film_m, b.minimum_film_m, "minimum film");
+    expect_physical(m, in);
 }
 
 TEST(EhlSolver, EllipticalAgainstNijenbanning) {
@@ -240,6 +295,10 @@ TEST(EhlSolver, BadInputRaisesNamedErrors) {
     coarse.levels = 1;
     coarse.coarse_intervals_x = 8;
     expect_input_error(in, "GridOptions", coarse);
+    // Any coarse_intervals_x >= 4 (finest nx = coarse_intervals_x 2^(levels-1) + 1); fewer is named.
+    GridOptions three;
+    three.coarse_intervals_x = 3;
+    expect_input_error(in, "coarse_intervals_x", three);
     // Ellipse narrow across the entrainment (Ry/Rx = 0.2): too few coarse nodes across it.
     expect_input_error(moes_case(20.0, 10.0, 0.2, false), "coarse_intervals_x");
 }

@@ -315,6 +315,11 @@ double waviness_amplitude_ratio(double M, double L, double lambda_a) {
     const double um = 0.5 * (in.speed_1_m_s + in.speed_2_m_s), Ai = 0.1 * smooth.central_film_m;
     const double lambda = lambda_a * a, travel = 6.0 * a + lambda, dp = lambda / 24.0;
     TransientOptions t;
+    // At M = 10, L = 20 the 15th step (the first crest entering the inlet) settles through a slowly decaying
+    // film oscillation whose length depends on rounding alone: 34 cycles with the former radix-2 FFT, 43 with
+    // the direct sum, 55 with FFTW (measured; the step's film agrees to 1e-4, below step_tolerance 2e-4
+    // times the 2-cycle window): the default 40 is too tight a cap for this step, 80 leaves room.
+    t.max_cycles_per_step = 80;
     SurfaceProfile& w = t.surface_1_profile;
     const int n = static_cast<int>((travel + 7.0 * a) / dp) + 1;
     for (int i = 0; i < n; ++i) {
@@ -346,7 +351,8 @@ TEST(EhlTransient, MovingWavinessAmplitudeReductionLimits) {
     // nabla = (lambda/a) M^(3/4) / L^(1/2) for all (M, L): short waves pass almost undeformed (-> 1), long
     // ones are flattened (-> 0). The published curve is not pinned here (docs/ehl.md); tested: the trend over
     // nabla = 1.9, 4.5, 18 across two (M, L), short waves mostly kept (> 0.75) and long ones mostly
-    // flattened (< 0.35). Measured: 0.809, 0.728, 0.266 (65 x 57 nodes, 16 and 64 nodes per wavelength).
+    // flattened (< 0.35). Measured: 0.809, 0.728, 0.266 (65 x 57 nodes, 16 and 64 nodes per wavelength; radix-2
+    // FFT), 0.808, 0.728, 0.267 (FFTW).
     const double r1 = waviness_amplitude_ratio(10.0, 20.0, 1.5);
     const double r2 = waviness_amplitude_ratio(20.0, 10.0, 1.5);
     const double r3 = waviness_amplitude_ratio(20.0, 10.0, 6.0);

@@ -82,6 +82,17 @@ def test_load_sweep_shares_the_grid_in_hertz_half_widths(tmp_path):
     assert p1["x"].values[0] == pytest.approx(-4.5 * a[1], rel=1e-12) and p1["pressure"].dims == ("y", "x")
 
 
+def test_any_coarse_grid_size_solves_and_matches_hamrock_dowson():
+    """FFTW takes any length: coarse_intervals_x need not be a power of two. 48 x 2^2 + 1 = 193 nodes in x
+    (3 x 2^6 + 1); the solve returns only converged (residual at the truncation error, else SolverError),
+    and its film is within the 10 % of the worked example's test above."""
+    case = tribodyn.load_case(BALL).replace({"grid.coarse_intervals_x": 48, "grid.levels": 3})
+    ds = tribodyn.run(case, progress=False)
+    assert ds.sizes["x"] == 193
+    assert float(ds["central_film"][0]) * 1e9 == pytest.approx(1426.0, rel=0.10)
+    assert float(ds["load_integral"][0]) == pytest.approx(800.0, rel=2e-3)
+
+
 def _line_of(text, needle):
     return next(i for i, l in enumerate(text.splitlines(), 1) if l.startswith(needle))
 
@@ -91,7 +102,7 @@ def _line_of(text, needle):
     ("poisson_ratio = 0.3", "poisson_ratio = 0.5", "solid_1.poisson_ratio", "out of range"),
     ('viscosity_model = "barus"', 'viscosity_model = "water"', "lubricant.viscosity_model", "not allowed"),
     ("levels = 4", "levels = 9", "grid.levels", "out of range"),
-    ("coarse_intervals_x = 32", "coarse_intervals_x = 24", "grid.coarse_intervals_x", "power of two"),
+    ("coarse_intervals_x = 32", "coarse_intervals_x = 3", "grid.coarse_intervals_x", "out of range"),
     ("mixed = false", "mixed = false\npoints_across_film = 6", "model.points_across_film", "even"),
     ("slide_roll_ratio = 0.0", "slide_roll_ratio = 0.0\nspeed_1 = 3.0", "contact.mean_speed", "not both"),
 ])

@@ -1,8 +1,12 @@
-// Elastic deformation: cell kernel, direct summation and DC-FFT.
+// Elastic deformation: cell kernel, direct summation and DC-FFT (FFTW3).
 #include "tribodyn/ehl/deformation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "tribodyn/errors.hpp"
 
@@ -16,11 +20,6 @@ double primitive(double x, double y) {
     if (x != 0.0) v += x * std::asinh(y / std::abs(x));
     if (y != 0.0) v += y * std::asinh(x / std::abs(y));
     return v;
-}
-std::size_t next_power_of_two(std::size_t n) {
-    std::size_t p = 1;
-    while (p < n) p <<= 1;
-    return p;
 }
 }  // namespace
 
@@ -54,85 +53,89 @@ void DirectDeformation::apply(const std::vector<double>& P, std::vector<double>&
         }
 }
 
-FftDeformation::FftDeformation(int nx, int ny, double hx, double hy)
-    : Deformation(nx, ny, hx, hy),
-      Nx_(static_cast<std::size_t>(2 * (nx - 1))),
-      Ny_(next_power_of_two(static_cast<std::size_t>(2 * (ny - 1)))),
-      kx_(Nx_ / 2 + 1),
-      fx_(Nx_),
-      fy_(Ny_) {
-    if (!is_power_of_two(Nx_)) throw InputError("FftDeformation: nx - 1 must be a power of two");
-    // 2-D transform of the even cyclic kernel (its spectrum is real): x transforms row by row, keeping the
-    // kx_ non-negative frequencies in spec_ (y fastest), then the y transforms of those columns. Row by row
-    // needs no Nx x Ny complex array (67 MB at 1025^2, the peak of the solve's memory before).
-    spec_.assign(kx_ * Ny_, {0.0, 0.0});
-    row_.assign(Nx_, {0.0, 0.0});
-    const long hx2 = static_cast<long>(Nx_ / 2), ny2 = static_cast<long>(Ny_);
-    for (std::size_t n = 0; n < Ny_; ++n) {
-        long dn = static_cast<long>(n) <= ny2 / 2 ? static_cast<long>(n) : static_cast<long>(n) - ny2;
-        if (std::abs(dn) > ny - 1) continue;  // extra padding beyond the grid: never reached (row stays zero)
-        for (std::size_t m = 0; m < Nx_; ++m) {
-            long dm = static_cast<long>(m) <= hx2 ? static_cast<long>(m) : static_cast<long>(m) - static_cast<long>(Nx_);
-            row_[m] = K(static_cast<int>(dm), static_cast<int>(dn));
+namespace {
+/// Kernel spectrum of the even cyclic kernel on the plans' Nx x Ny grid (real), divided by Nx Ny. Made with
+/// the serial plans whatever the solve's thread count, so a shared spectrum is the same bits for every count.
+std::vector<double> kernel_spectrum(const Deformation& d, std::size_t Nx, std::size_t Ny) {
+    const DcFftPlans& plans = DcFftPlans::get(Nx, Ny, static_cast<std::size_t>(d.ny()), 1);
+    const std::size_t kx = plans.kx;
+    FftwBuffer buf = make_fftw_buffer(kx * Ny);
+    const long lx = static_cast<long>(Nx), ly = static_cast<long>(Ny);
+    for (long n = 0; n < ly; ++n) {
+        const long dn = n <= ly / 2 ? n : n - ly;
+        if (std::abs(dn) > d.ny() - 1) continue;  // padding beyond the grid: zero
+        double* row = reinterpret_cast<double*>(buf.get() + static_cast<std::size_t>(n) * kx);
+        for (long m = 0; m < lx; ++m) {
+            const long dm = m <= lx / 2 ? m : m - lx;
+            row[m] = std::abs(dm) > d.nx() - 1 ? 0.0 : d.K(static_cast<int>(dm), static_cast<int>(dn));
         }
-        fx_.forward(row_.data());
-        for (std::size_t m = 0; m < kx_; ++m) spec_[m * Ny_ + n] = row_[m];
     }
-    khat_.assign(kx_ * Ny_, 0.0);
-    for (std::size_t m = 0; m < kx_; ++m) {
-        std::complex<double>* col = &spec_[m * Ny_];
-        fy_.forward(col);
-        for (std::size_t n = 0; n < Ny_; ++n) khat_[m * Ny_ + n] = col[n].real() / static_cast<double>(Nx_ * Ny_);
-    }
-    spec_.assign(kx_ * Ny_, {0.0, 0.0});
-    row_.assign(Nx_, {0.0, 0.0});
+    plans.all_rows_forward(buf.get());
+    plans.columns_forward(buf.get());
+    std::vector<double> khat(kx * Ny);
+    const double scale = 1.0 / static_cast<double>(Nx * Ny);
+    for (std::size_t k = 0; k < khat.size(); ++k) khat[k] = buf[k].real() * scale;
+    return khat;
 }
+
+/// The spectrum of grid (nx, ny, hx, hy), shared while some FftDeformation holds it (not kept after: at
+/// 2049^2 it is 67 MB, and a solve frees its operators before the result's fields are made; rebuilding it
+/// costs about one deformation evaluation).
+std::shared_ptr<const std::vector<double>> shared_kernel_spectrum(const Deformation& d, double hx, double hy,
+                                                                  std::size_t Nx, std::size_t Ny) {
+    using Key = std::tuple<int, int, double, double>;
+    static std::mutex m;
+    static std::map<Key, std::weak_ptr<const std::vector<double>>> cache;
+    std::lock_guard<std::mutex> lock(m);
+    for (auto it = cache.begin(); it != cache.end();) it = it->second.expired() ? cache.erase(it) : std::next(it);
+    std::weak_ptr<const std::vector<double>>& slot = cache[Key{d.nx(), d.ny(), hx, hy}];
+    std::shared_ptr<const std::vector<double>> s = slot.lock();
+    if (!s) {
+        s = std::make_shared<const std::vector<double>>(kernel_spectrum(d, Nx, Ny));
+        slot = s;
+    }
+    return s;
+}
+}  // namespace
+
+FftDeformation::FftDeformation(int nx, int ny, double hx, double hy, int threads)
+    : Deformation(nx, ny, hx, hy),
+      plans_(&DcFftPlans::get(2 * fft_friendly_size(static_cast<std::size_t>(nx - 1)),
+                              2 * fft_friendly_size(static_cast<std::size_t>(ny - 1)), static_cast<std::size_t>(ny),
+                              threads)),
+      khat_(shared_kernel_spectrum(*this, hx, hy, plans_->Nx, plans_->Ny)),
+      buffer_(make_fftw_buffer(plans_->kx * plans_->Ny)) {}
 
 void FftDeformation::apply(const std::vector<double>& P, std::vector<double>& W) const {
     const std::size_t nx = static_cast<std::size_t>(nx_), ny = static_cast<std::size_t>(ny_);
-    W.assign(P.size(), 0.0);
-    std::fill(spec_.begin(), spec_.end(), std::complex<double>(0.0, 0.0));
-    const std::complex<double> I(0.0, 1.0);
-    // 1. x transforms of real rows, two at a time (z = a + i b), keeping frequencies 0..Nx/2.
-    for (std::size_t j = 0; j < ny; j += 2) {
-        const bool pair = j + 1 < ny;
-        for (std::size_t i = 0; i < Nx_; ++i) row_[i] = 0.0;
-        for (std::size_t i = 0; i < nx; ++i)
-            row_[i] = {P[j * nx + i], pair ? P[(j + 1) * nx + i] : 0.0};
-        fx_.forward(row_.data());
-        for (std::size_t k = 0; k < kx_; ++k) {
-            const std::complex<double> z = row_[k], zc = std::conj(row_[(Nx_ - k) % Nx_]);
-            spec_[k * Ny_ + j] = 0.5 * (z + zc);
-            if (pair) spec_[k * Ny_ + j + 1] = -0.5 * I * (z - zc);
-        }
+    const std::size_t Nx = plans_->Nx, Ny = plans_->Ny, kx = plans_->kx;
+    std::complex<double>* b = buffer_.get();
+    // 1. the ny real rows (zero beyond nx), transformed along x.
+    for (std::size_t j = 0; j < ny; ++j) {
+        double* row = reinterpret_cast<double*>(b + j * kx);
+        std::copy(P.begin() + static_cast<std::ptrdiff_t>(j * nx), P.begin() + static_cast<std::ptrdiff_t>((j + 1) * nx), row);
+        std::fill(row + nx, row + Nx, 0.0);
     }
-    // 2. y transforms, kernel product, inverse y transforms.
-    for (std::size_t k = 0; k < kx_; ++k) {
-        std::complex<double>* c = &spec_[k * Ny_];
-        fy_.forward(c);
-        const double* kh = &khat_[k * Ny_];
-        for (std::size_t n = 0; n < Ny_; ++n) c[n] *= kh[n];
-        fy_.inverse(c);
-    }
-    // 3. inverse x transforms of Hermitian rows, two at a time.
-    for (std::size_t j = 0; j < ny; j += 2) {
-        const bool pair = j + 1 < ny;
-        for (std::size_t k = 0; k < kx_; ++k) {
-            const std::complex<double> a = spec_[k * Ny_ + j], b = pair ? spec_[k * Ny_ + j + 1] : 0.0;
-            row_[k] = a + I * b;
-            if (k > 0 && k < Nx_ - k) row_[Nx_ - k] = std::conj(a) + I * std::conj(b);
-        }
-        fx_.inverse(row_.data());
-        for (std::size_t i = 0; i < nx; ++i) {
-            W[j * nx + i] = row_[i].real();
-            if (pair) W[(j + 1) * nx + i] = row_[i].imag();
-        }
+    plans_->rows_forward(b);
+    // 2. the padding rows zero (they hold the last call's columns), y transforms, kernel product, inverse.
+    std::fill(b + ny * kx, b + Ny * kx, std::complex<double>(0.0, 0.0));
+    plans_->columns_forward(b);
+    const double* kh = khat_->data();
+    for (std::size_t k = 0; k < kx * Ny; ++k) b[k] *= kh[k];
+    plans_->columns_backward(b);
+    // 3. inverse x transforms of the ny rows of data; the first nx values of each are W.
+    plans_->rows_backward(b);
+    W.resize(P.size());
+    for (std::size_t j = 0; j < ny; ++j) {
+        const double* row = reinterpret_cast<const double*>(b + j * kx);
+        std::copy(row, row + nx, W.begin() + static_cast<std::ptrdiff_t>(j * nx));
     }
 }
 
-std::unique_ptr<Deformation> make_deformation(DeformationMethod method, int nx, int ny, double hx, double hy) {
+std::unique_ptr<Deformation> make_deformation(DeformationMethod method, int nx, int ny, double hx, double hy,
+                                              int threads) {
     if (method == DeformationMethod::Direct) return std::make_unique<DirectDeformation>(nx, ny, hx, hy);
-    return std::make_unique<FftDeformation>(nx, ny, hx, hy);
+    return std::make_unique<FftDeformation>(nx, ny, hx, hy, threads);
 }
 
 }  // namespace tribodyn::ehl

@@ -58,12 +58,14 @@ GridOptions sized_by_minor_axis(const Scales& sc, GridOptions g) {
 }  // namespace
 
 std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, DeformationMethod method, int finest_only,
-                                const SurfaceProfile& profile) {
+                                const SurfaceProfile& profile, int fft_threads) {
     const GridOptions g = sized_by_minor_axis(sc, options);
     auto fail = [](const std::string& what) { throw InputError("GridOptions." + what); };
     if (g.levels < 1 || g.levels > 9) fail("levels = " + std::to_string(g.levels) + ": expected 1..9");
-    if (g.coarse_intervals_x < 4 || (g.coarse_intervals_x & (g.coarse_intervals_x - 1)) != 0)
-        fail("coarse_intervals_x = " + std::to_string(g.coarse_intervals_x) + ": expected a power of two >= 4");
+    // Any coarsest size: each finer grid halves the spacing (nx - 1 = coarse_intervals_x 2^l), and the DC-FFT
+    // (FFTW) takes any length.
+    if (g.coarse_intervals_x < 4 || g.coarse_intervals_x > 4096)
+        fail("coarse_intervals_x = " + std::to_string(g.coarse_intervals_x) + ": expected an integer in 4..4096");
     if (!(g.inlet > 1.0) || !(g.outlet > 1.0) || !(g.side_margin > 0.0))
         fail("inlet/outlet/side_margin: expected inlet > 1, outlet > 1, side_margin > 0 (Hertz half-widths)");
     double x_min, x_max, y_half;
@@ -119,7 +121,7 @@ std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, De
                 L.Hgeo[L.idx(i, j)] = sc.gxx * X * X + sc.gyy * Y * Y + sc.gxy * X * Y +
                                       profile.at(X * sc.length_m, Y * sc.length_m) / sc.film_scale_m();
             }
-        L.deform = make_deformation(method, L.nx, L.ny, L.h, L.h);
+        L.deform = make_deformation(method, L.nx, L.ny, L.h, L.h, fft_threads);
         L.K00 = L.deform->K(0, 0);
         L.K10 = L.deform->K(1, 0);
         L.K20 = L.deform->K(2, 0);

@@ -156,11 +156,12 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     require(options.pre_sweeps >= 0 && options.post_sweeps >= 0 && options.pre_sweeps + options.post_sweeps >= 1,
             "SolverOptions.pre_sweeps/post_sweeps: expected >= 0 with at least one sweep");
     require(options.load_relaxation > 0, "SolverOptions.load_relaxation: expected > 0");
+    require(options.threads >= 1 && options.threads <= 64, "SolverOptions.threads: expected 1..64");
     const auto t0 = std::chrono::steady_clock::now();
     Scales sc = make_scales(in);
     const SolverOptions opt = resolve_relaxation(options, sc);
     if (!opt.elastic) sc.kappa = 0.0;
-    std::vector<Level> levels = build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile);
+    std::vector<Level> levels = build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile, opt.threads);
     PointContactResult res;
     Level* fine = &levels.back();
     OuterCoupling outer(in, opt);

@@ -73,7 +73,7 @@ TransientPointContact::TransientPointContact(const PointContactInput& first, dou
     sc_ = make_scales(scale_in);  // InputError (naming the field) when the first input has no entrainment speed
     opt_ = resolve_relaxation(opt_, sc_);
     if (!opt_.elastic) sc_.kappa = 0.0;
-    levels_ = build_levels(sc_, grid_, opt_.deformation, 0, {});
+    levels_ = build_levels(sc_, grid_, opt_.deformation, 0, {}, opt_.threads);
     total_load_ = sc_.load;
     u1_ = first.speed_1_m_s;
     u2_ = first.speed_2_m_s;

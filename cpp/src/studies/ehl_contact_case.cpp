@@ -59,7 +59,8 @@ std::vector<KeySpec> make_schema() {
         flag("model.mixed", "false", "Greenwood-Tripp asperity load share and boundary friction ([surface] required)"),
         integer("model.points_across_film", "7", 3, 41, "nodes across the film of the cross-film integrals (odd)"),
         integer("grid.levels", "4", 2, 7, "grids; the finest has coarse_intervals_x 2^(levels-1) intervals in x"),
-        integer("grid.coarse_intervals_x", "32", 4, 256, "intervals in x on the coarsest grid (a power of two)"),
+        integer("grid.coarse_intervals_x", "32", 4, 256,
+                "intervals in x on the coarsest grid (any integer: the finest grid has coarse_intervals_x 2^(levels-1) + 1 nodes in x)"),
         real("grid.inlet", "a", "4.5", 0.5, 50, "domain starts at x = -inlet Hertz half-widths a", true),
         real("grid.outlet", "a", "1.5", 0.5, 20, "domain ends at x = +outlet", true),
         real("grid.side_margin", "a", "1.5", 0.25, 20, "domain half-width in y = Hertz half-width b + side_margin a"),
@@ -154,8 +155,6 @@ void read_grid_and_solver(io::CaseReader& r, EhlContactCase& c) {
     auto& g = c.grid;
     g.levels = I("grid.levels");
     g.coarse_intervals_x = I("grid.coarse_intervals_x");
-    if (g.coarse_intervals_x & (g.coarse_intervals_x - 1))
-        r.report("grid.coarse_intervals_x", std::to_string(g.coarse_intervals_x) + " is not a power of two");
     g.inlet = N("grid.inlet");
     g.outlet = N("grid.outlet");
     g.side_margin = N("grid.side_margin");

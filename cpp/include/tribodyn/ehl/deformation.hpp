@@ -3,12 +3,12 @@
 // W_ij = sum_mn K(i-m, j-n) P_mn with K the integral of 1/r over a cell (Johnson 1985, eq. 3.25
 // for a uniformly loaded rectangle; the caller multiplies by 2/(pi E') and the scales).
 // Two evaluations of the same sum: zero-padded FFT convolution (DC-FFT, Liu, Wang & Liu 2000)
-// in O(N log N), and the direct O(N^2) summation kept as the reference.
+// in O(N log N) with FFTW3, and the direct O(N^2) summation kept as the reference.
 #include <complex>
 #include <memory>
 #include <vector>
 
-#include "tribodyn/ehl/fft.hpp"
+#include "tribodyn/ehl/fftw_plans.hpp"
 
 namespace tribodyn::ehl {
 
@@ -39,23 +39,31 @@ public:
     void apply(const std::vector<double>& P, std::vector<double>& W) const override;
 };
 
-/// DC-FFT: cyclic convolution on a 2(nx-1) x Ny grid (Ny a power of two >= 2(ny-1)); exact because the
-/// kernel is even (the one aliased offset, +-(n-1), carries equal values). Real rows are transformed in
-/// pairs and only the non-negative half of the x spectrum is kept.
+/// DC-FFT (FFTW3): cyclic convolution on an Nx x Ny grid, Nx = 2 m >= 2(nx-1) and Ny >= 2(ny-1) likewise, m the next size
+/// with prime factors 2, 3, 5, 7 only (FFTW's fast sizes; any nx, ny); exact because the kernel is even (at Nx = 2(nx-1) the one
+/// aliased offset, +-(nx-1), carries equal values; beyond the grid the kernel row is zero). Real rows
+/// are transformed real-to-complex (only the ny rows of data, the zero padding rows skipped) and only the
+/// non-negative half of the x spectrum is kept; the kernel spectrum is real.
 class FftDeformation final : public Deformation {
 public:
-    FftDeformation(int nx, int ny, double hx, double hy);
+    /// threads: FFTW threads of each transform (SolverOptions::threads); the result is bit-identical from run to
+    /// run at a fixed count (and equal to rounding between counts).
+    FftDeformation(int nx, int ny, double hx, double hy, int threads = 1);
     void apply(const std::vector<double>& P, std::vector<double>& W) const override;
+    std::size_t fft_nx() const { return plans_->Nx; }
+    std::size_t fft_ny() const { return plans_->Ny; }
 
 private:
-    std::size_t Nx_, Ny_, kx_;           ///< FFT sizes, kx_ = Nx/2 + 1 kept x-frequencies
-    Fft1d fx_, fy_;
-    std::vector<double> khat_;           ///< real kernel spectrum, kx_ * Ny_ (x-frequency fastest)
-    mutable std::vector<std::complex<double>> spec_;  ///< work array kx_ * Ny_ (column-major: y fastest)
-    mutable std::vector<std::complex<double>> row_;
+    const DcFftPlans* plans_;                      ///< shared, kept by the process (fftw_plans.hpp)
+    /// Real kernel spectrum / (Nx Ny), Ny rows of Nx/2 + 1 (x frequency fastest); shared by every live
+    /// FftDeformation of the same grid (a solve's levels, points solved on threads), freed with the last.
+    std::shared_ptr<const std::vector<double>> khat_;
+    mutable FftwBuffer buffer_;                    ///< work array, Ny x (Nx/2 + 1) complex
 };
 
 enum class DeformationMethod { Fft, Direct };
-std::unique_ptr<Deformation> make_deformation(DeformationMethod method, int nx, int ny, double hx, double hy);
+/// threads: FFTW threads of the DC-FFT (ignored by the direct sum).
+std::unique_ptr<Deformation> make_deformation(DeformationMethod method, int nx, int ny, double hx, double hy,
+                                              int threads = 1);
 
 }  // namespace tribodyn::ehl

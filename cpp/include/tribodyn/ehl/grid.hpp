@@ -47,9 +47,10 @@ inline double factor_pressure_term(const Level& L, std::size_t k) {
 /// Builds `grid.levels` levels (index 0 coarsest). Throws InputError if the grid is too coarse to
 /// resolve the contact (fewer than 4 nodes across the Hertz half-width on the finest grid, or fewer intervals
 /// across the minor semi-axis than GridOptions::min_coarse/fine_intervals_minor_axis ask) or too large.
-/// `profile` (may be empty) is added to the geometry of every grid.
+/// `profile` (may be empty) is added to the geometry of every grid; fft_threads: FFTW threads of the DC-FFT
+/// (SolverOptions::threads). Level l has coarse_intervals_x 2^l + 1 nodes in x (any coarse_intervals_x >= 4).
 std::vector<Level> build_levels(const Scales& sc, const GridOptions& grid, DeformationMethod method, int finest_only = 0,
-                                const SurfaceProfile& profile = {});
+                                const SurfaceProfile& profile = {}, int fft_threads = 1);
 
 /// Ends of the finest grid in x and y (dimensionless) for the given options.
 void domain_extent(const Scales& sc, const GridOptions& grid, double& x_min, double& x_max, double& y_half);

@@ -43,7 +43,7 @@ struct PointContactInput {
 /// Domain, in units of the Hertz half-width along the entrainment (x) and across it.
 struct GridOptions {
     int levels = 4;                    ///< number of grids; finest has coarse_intervals_x * 2^(levels-1) intervals in x
-    int coarse_intervals_x = 32;       ///< intervals in x on the coarsest grid (power of two); 32 keeps heavily loaded coarse grids positive
+    int coarse_intervals_x = 32;       ///< intervals in x on the coarsest grid (any integer >= 4); 32 keeps heavily loaded coarse grids positive
     double inlet = 4.5;                ///< domain starts at x = -inlet (Hertz half-widths)
     double outlet = 1.5;               ///< domain ends at x = +outlet
     double side_margin = 1.5;          ///< domain half-width in y = Hertz half-width in y + side_margin (x half-widths)
@@ -124,8 +124,10 @@ struct SolverOptions {
     int max_thermal_iterations = 40;   ///< outer iterations of temperature / rheology / pressure
     double thermal_tolerance = 1e-3;   ///< outer iterations stop when the estimated error left in the central and minimum film (change x contraction) is below this fraction of them
     /// Threads inside one solve for the thermal / non-Newtonian updates (cross-film integrals, energy equation;
-    /// ~80 % of a thermal solve): rows on separate threads, the result bit-identical for any count. 1: serial
-    /// (the default; the engine's path evaluation already runs positions on several threads).
+    /// ~80 % of a thermal solve): rows on separate threads, the result bit-identical for any count; and FFTW's
+    /// threads in the DC-FFT deformation (bit-identical from run to run at a fixed count, equal to rounding
+    /// between counts). 1: serial (the default; the engine's path evaluation already runs positions on several
+    /// threads).
     int threads = 1;
     int max_single_grid_sweeps = 200000;
     double single_grid_tolerance = 1e-6;  ///< single grid: stop when the relative central-film change per 100 sweeps is below
