@@ -129,9 +129,9 @@ studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
         std::cout << o.case_path << ": valid (ehl_contact: " << c.points.size() << " point(s))\n";
         return {};
     }
+    // Points done, with the running points' estimated fractions (a bar moving through a long single solve).
     app::Progress bar("EHL points", "pt", double(c.points.size()), o.quiet);
-    const auto res =
-        studies::run_ehl_contact_case(c, o.threads, [&](size_t done, size_t) { bar.set(double(done)); });
+    const auto res = studies::run_ehl_contact_case(c, o.threads, [&](double done, size_t) { bar.set(done); });
     return studies::ehl_contact_results(c, res, kProducer);
 }
 

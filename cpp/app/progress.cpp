@@ -32,7 +32,9 @@ void Progress::set(double done) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const bool whole = std::floor(total_) == total_;
     char amount[64];
-    std::snprintf(amount, sizeof amount, whole ? "%.0f/%.0f" : "%.3g/%.3g", done, total_);
+    // Whole units (points) may be done in part (the running solves' fractions): done in 3 digits then.
+    std::snprintf(amount, sizeof amount, whole ? (std::floor(done) == done ? "%.0f/%.0f" : "%.2f/%.0f") : "%.3g/%.3g",
+                  done, total_);
     std::string line = what_ + ": " + std::to_string(std::lround(percent)) + " % (" + amount + " " + unit_ + "), " +
                        duration(elapsed) + " elapsed";
     if (!finished && done > 0) line += ", ETA " + duration(elapsed * (total_ - done) / done);

@@ -39,9 +39,9 @@ void expose_ehl_contact(py::module_& m) {
         "run_ehl_contact_case",
         [](const EhlContactCase& c, unsigned threads, const py::object& progress) {
             if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-            std::function<void(std::size_t, std::size_t)> report;
+            std::function<void(double, std::size_t)> report;
             if (!progress.is_none())
-                report = [&progress](std::size_t done, std::size_t total) {
+                report = [&progress](double done, std::size_t total) {
                     py::gil_scoped_acquire gil;  // called on a worker thread; an exception ends the run
                     progress(done, total);
                 };
@@ -54,7 +54,8 @@ void expose_ehl_contact(py::module_& m) {
         },
         "case"_a, "threads"_a = 0, "progress"_a = py::none(),
         "Solve every point of the case on `threads` C++ threads (0: all cores; the GIL is released); progress: "
-        "None or a callable(points done, points in all) called after each point. Returns the "
+        "None or a callable(points done, points in all) called after each point and during the solves (each "
+        "1 % of the points; points done then counts the running points' estimated fractions, a float). Returns the "
         "result layout of docs/results.md as {'dims', 'arrays', 'attrs'} (tribodyn.ehl_contact builds the "
         "Dataset). Raises InputError / SolverError naming the case file and the point.");
 }

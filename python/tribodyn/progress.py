@@ -54,7 +54,11 @@ class Progress:
             self._next_line += self.step
         elapsed = time.monotonic() - self._start
         eta = elapsed * (self.total - self.done) / self.done if self.done > 0 else 0.0
-        amount = f"{self.done:.0f}/{self.total:.0f}" if self.total.is_integer() else f"{self.done:.3g}/{self.total:.3g}"
+        if self.total.is_integer():  # whole units (points) may be done in part (a running solve): 0.35/1
+            done = f"{self.done:.0f}" if self.done.is_integer() else f"{self.done:.2f}"
+            amount = f"{done}/{self.total:.0f}"
+        else:
+            amount = f"{self.done:.3g}/{self.total:.3g}"
         tail = f", ETA {_duration(eta)}" if self.done < self.total else ""
         print(f"{self.desc}: {percent:3.0f} % ({amount} {self.unit}), {_duration(elapsed)} elapsed{tail}",
               file=self.stream, flush=True)

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from . import studies
 from .case import Case, load_case
-from .executor import Executor, default_executor
+from .executor import Executor, ProcessExecutor, SerialExecutor, default_executor
 from .interrupts import signals_raise
 from .progress import Progress
 
@@ -55,5 +55,12 @@ def run(case, executor: Executor | None = None, progress: bool = True, workers: 
                     bar.close()
         items = study.points(case)
         with Progress(len(items), f"{case.study} points", "pt", quiet=not progress) as p:
-            results = executor.map(study.run_point, items, p.update)
+            if len(items) == 1 and study.run_point_progress is not None and isinstance(
+                    executor, (SerialExecutor, ProcessExecutor)):
+                # One task runs in this process with either executor: its progress inside the task (e.g. the
+                # multigrid cycles of one EHL solve) moves the bar.
+                results = [study.run_point_progress(items[0], p.set)]
+                p.set(1)
+            else:
+                results = executor.map(study.run_point, items, p.update)
         return record_edits(case, study.assemble(case, results))

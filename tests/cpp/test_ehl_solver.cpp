@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,33 @@ TEST(EhlSolver, GridOfThreeTimesAPowerOfTwoLiesWithinTheGridConvergenceOfItsNeig
     check(a.central_film_m, m.central_film_m, b.central_film_m, "central film");
     check(a.minimum_film_m, m.minimum_film_m, b.minimum_film_m, "minimum film");
     expect_physical(m, in);
+}
+
+TEST(EhlSolver, CycleHookReportsANonDecreasingFractionAndLeavesTheSolveUnchanged) {
+    // SolverOptions::on_cycle (progress bars): one call per recorded cycle, fraction in [0, 0.99] and never
+    // falling, the last cycles on the finest grid; the films identical to the solve without the hook.
+    const PointContactInput in = moes_case(20.0, 10.0, 1.0, false);
+    GridOptions g;
+    g.levels = 3;
+    std::vector<SolveProgress> seen;
+    SolverOptions o;
+    o.on_cycle = [&](const SolveProgress& p) { seen.push_back(p); };
+    const PointContactResult with = solve_point_contact(in, g, o), without = solve_point_contact(in, g);
+    EXPECT_EQ(with.central_film_m, without.central_film_m);
+    EXPECT_EQ(with.minimum_film_m, without.minimum_film_m);
+    ASSERT_EQ(seen.size(), with.stats.history.size());
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+        EXPECT_GE(seen[k].fraction, k ? seen[k - 1].fraction : 0.0);
+        EXPECT_LE(seen[k].fraction, 0.99);
+        EXPECT_EQ(seen[k].levels, 3);
+        EXPECT_EQ(seen[k].outer_iteration, 0);
+    }
+    EXPECT_EQ(seen.back().level, 2);
+    EXPECT_GT(seen.back().target, 0.0);
+    EXPECT_GT(seen.back().fraction, 0.5);  // the finest grid's cycles are most of the work
+    // An exception from the hook ends the solve (a front end's Ctrl-C).
+    o.on_cycle = [](const SolveProgress&) { throw std::runtime_error("stop"); };
+    EXPECT_THROW(solve_point_contact(in, g, o), std::runtime_error);
 }
 
 TEST(EhlSolver, EllipticalAgainstNijenbanning) {

@@ -65,6 +65,18 @@ def test_ehl_ball_on_disc_both_front_ends_agree(app, tmp_path):
     assert_same_results(tribodyn.load(out), tribodyn.run(BALL, progress=False))
 
 
+def test_one_ehl_solve_shows_progress_through_its_cycles(app, tmp_path):
+    # Not on a terminal: a line each 5 %; a one-point case moves through fractions of its point (the solver's
+    # cycle hook) with an ETA before the 100 % line.
+    case = tmp_path / "ball3.toml"
+    case.write_text(BALL.read_text().replace("levels = 4", "levels = 3"))
+    r = subprocess.run([app, str(case), "-o", str(tmp_path / "b.nc")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    lines = [l for l in r.stderr.splitlines() if l.startswith("EHL points:")]
+    assert any("(0." in l and "/1 pt)" in l and "ETA" in l for l in lines), r.stderr
+    assert lines[-1].startswith("EHL points: 100 % (1/1 pt)"), r.stderr
+
+
 def test_ehl_thermal_sweep_both_front_ends_agree(app, tmp_path):
     # Two points of the thermal traction curve on the coarse 65 x 57 grid: temperatures and traction too.
     case = tmp_path / "srr2.toml"

@@ -31,3 +31,21 @@ def test_quiet_prints_nothing():
     with Progress(3, "EHL points", "pt", quiet=True, stream=out) as p:
         p.update(3)
     assert out.getvalue() == ""
+
+
+def test_one_ehl_solve_moves_the_progress_through_its_multigrid_cycles(capsys):
+    """`tribodyn run` of a one-point EHL case: lines during the solve (a part of the point done, from the
+    solver's cycle hook), then 100 %; nothing with progress off."""
+    from pathlib import Path
+
+    import tribodyn
+
+    case = tribodyn.load_case(Path(__file__).resolve().parents[2] / "cases" / "ehl_ball_on_disc.toml")
+    case = case.replace({"grid.levels": 3})   # 129 x 113: about a second
+    tribodyn.run(case, progress=True)
+    err = capsys.readouterr().err.splitlines()
+    lines = [l for l in err if l.startswith("ehl_contact points:")]
+    assert any("(0." in l and "ETA" in l for l in lines), err
+    assert lines[-1].startswith("ehl_contact points: 100 % (1/1 pt)"), err
+    tribodyn.run(case, progress=False)
+    assert capsys.readouterr().err == ""

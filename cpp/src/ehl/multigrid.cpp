@@ -210,6 +210,15 @@ ConvergenceRecord record(Context& c, int l, int cyc) {
     r.truncation_error = l > 0 ? c.truncation : 0.0;
     c.stats.history.push_back(r);
     check_finite(c, L);
+    if (c.opt.on_cycle) {
+        SolveProgress p;
+        p.level = l;
+        p.levels = static_cast<int>(c.levels.size());
+        p.cycle = cyc;
+        p.residual = r.residual;
+        p.target = l == p.levels - 1 ? c.opt.residual_fraction * r.truncation_error : 0.0;
+        c.opt.on_cycle(p);
+    }
     return r;
 }
 

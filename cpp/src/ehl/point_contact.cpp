@@ -159,12 +159,21 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     require(options.threads >= 1 && options.threads <= 64, "SolverOptions.threads: expected 1..64");
     const auto t0 = std::chrono::steady_clock::now();
     Scales sc = make_scales(in);
-    const SolverOptions opt = resolve_relaxation(options, sc);
+    SolverOptions opt = resolve_relaxation(options, sc);
     if (!opt.elastic) sc.kappa = 0.0;
     std::vector<Level> levels = build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile, opt.threads);
     PointContactResult res;
     Level* fine = &levels.back();
     OuterCoupling outer(in, opt);
+    // The caller's cycle hook gets the fraction done (and the outer iteration) filled in.
+    ProgressEstimate progress(opt.max_cycles_per_level, outer.active());
+    int outer_iteration = 0;
+    if (options.on_cycle)
+        opt.on_cycle = [&progress, &outer_iteration, &options](const SolveProgress& raw) {
+            SolveProgress p = raw;
+            p.outer_iteration = outer_iteration;
+            options.on_cycle(progress.update(p));
+        };
     SolverOptions outer_opt = opt;  // the cycles' options of the outer iteration (its damping lowers the factors)
     res.warm_started = warm_start && opt.multigrid && warm_start_compatible(*warm_start, in);
     if (res.warm_started) {
@@ -207,6 +216,7 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
         bool converged = false;
         int backoffs = 0;
         for (int it = 1; it <= opt.max_thermal_iterations && !converged; ++it) {
+            outer_iteration = it;
             const std::vector<double> P_save = F.P;
             const double H00_save = F.H00;
             const double pa_change = outer.update(levels, sc, in, sc.load);

@@ -72,6 +72,7 @@ TransientPointContact::TransientPointContact(const PointContactInput& first, dou
     if (transient.reference_speed_m_s > 0) scale_in.speed_1_m_s = scale_in.speed_2_m_s = transient.reference_speed_m_s;
     sc_ = make_scales(scale_in);  // InputError (naming the field) when the first input has no entrainment speed
     opt_ = resolve_relaxation(opt_, sc_);
+    opt_.on_cycle = nullptr;  // its fraction is that of one steady solve (solve_point_contact): not reported here
     if (!opt_.elastic) sc_.kappa = 0.0;
     levels_ = build_levels(sc_, grid_, opt_.deformation, 0, {}, opt_.threads);
     total_load_ = sc_.load;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 
 #include "tribodyn/errors.hpp"
@@ -34,10 +35,12 @@ ehl::PointContactInput ehl_contact_input(const EhlContactCase& c, std::size_t i)
     return in;
 }
 
-PointContactResult run_ehl_contact_point(const EhlContactCase& c, std::size_t i) {
+PointContactResult run_ehl_contact_point(const EhlContactCase& c, std::size_t i, const ehl::CycleHook& on_cycle) {
     const ehl::PointContactInput in = ehl_contact_input(c, i);
+    ehl::SolverOptions options = c.solver;
+    options.on_cycle = on_cycle;
     try {
-        return ehl::solve_point_contact(in, c.grid, c.solver);
+        return ehl::solve_point_contact(in, c.grid, options);
     } catch (const SolverError& e) {
         throw SolverError(c.source_name + ": " + describe_point(c, i) + ": " + e.what());
     } catch (const InputError& e) {
@@ -46,13 +49,31 @@ PointContactResult run_ehl_contact_point(const EhlContactCase& c, std::size_t i)
 }
 
 std::vector<PointContactResult> run_ehl_contact_case(const EhlContactCase& c, unsigned threads,
-                                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+                                                     const std::function<void(double, std::size_t)>& progress) {
     std::vector<PointContactResult> out(c.points.size());
-    for_each_point(
-        c.points.size(), threads, [&](std::size_t i) { out[i] = run_ehl_contact_point(c, i); },
-        progress ? std::function<void(std::size_t, std::size_t)>(
-                       [&](std::size_t, std::size_t done) { progress(done, c.points.size()); })
-                 : std::function<void(std::size_t, std::size_t)>());
+    if (!progress) {
+        for_each_point(c.points.size(), threads, [&](std::size_t i) { out[i] = run_ehl_contact_point(c, i); });
+        return out;
+    }
+    // Fractions done of every point (1 once finished), reported together; one lock for the fractions and the
+    // caller's callback (for_each_point's own lock covers only its per-point call).
+    std::vector<double> fraction(c.points.size(), 0.0);
+    std::mutex m;
+    double reported = 0.0;
+    auto report = [&](std::size_t i, double f, bool always) {
+        std::lock_guard<std::mutex> lock(m);
+        fraction[i] = f;
+        double done = 0.0;
+        for (double x : fraction) done += x;
+        // At most ~100 calls per case whatever the cycle rate (and the same calls in every serial run).
+        if (!always && done - reported < 0.01 * double(c.points.size())) return;
+        reported = done;
+        progress(done, c.points.size());
+    };
+    for_each_point(c.points.size(), threads, [&](std::size_t i) {
+        out[i] = run_ehl_contact_point(c, i, [&, i](const ehl::SolveProgress& p) { report(i, p.fraction, false); });
+        report(i, 1.0, true);
+    });
     return out;
 }
 

@@ -34,6 +34,8 @@ class Study:
     plot(ds, outdir)           -> PNG paths written (optional)
     summary(ds)                -> text (optional)
     schema_markdown()          -> the case-file reference table (optional; gives the keys case.replace accepts)
+    run_point_progress(item, report) -> run_point(item) reporting report(fraction done) during the task
+                                  (optional; tribodyn.run uses it for a case of one task run in this process)
     timings                    -> names of result variables or attributes that are wall times (they differ
                                   between identical runs; determinism checks leave them out)
     """
@@ -47,6 +49,7 @@ class Study:
     plot: Optional[Callable[["xr.Dataset", str], list]] = None
     summary: Optional[Callable[["xr.Dataset"], str]] = None
     schema_markdown: Optional[Callable[[], str]] = None
+    run_point_progress: Optional[Callable[[object, Callable[[float], None]], object]] = None
     timings: Sequence[str] = ()
 
     def keys(self) -> list[str]:

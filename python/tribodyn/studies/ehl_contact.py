@@ -30,10 +30,14 @@ def points(case) -> list:
     return [(_one_point_text(case.text, p, case.source_name), case.source_name) for p in c.points]
 
 
-def run_point(item) -> dict:
-    """Worker: (case text, source name) -> the result layout of its points (one C++ thread)."""
+def run_point(item, report=None) -> dict:
+    """Worker: (case text, source name) -> the result layout of its points (one C++ thread).
+    report: None or a callable(fraction of the item done), called during the multigrid cycles."""
     text, source = item
-    return _core.run_ehl_contact_case(_core.parse_ehl_contact_case(text=text, source_name=str(source)), threads=1)
+    c = _core.parse_ehl_contact_case(text=text, source_name=str(source))
+    if report is None:
+        return _core.run_ehl_contact_case(c, threads=1)
+    return _core.run_ehl_contact_case(c, threads=1, progress=lambda done, total: report(done / total))
 
 
 def assemble(case, results):
@@ -66,6 +70,6 @@ def plot(ds, outdir):
 
 
 STUDY = register(Study("ehl_contact", parse=_core.parse_ehl_contact_case, points=points, run_point=run_point,
-                       assemble=assemble, describe=describe, plot=plot,
+                       assemble=assemble, describe=describe, plot=plot, run_point_progress=run_point,
                        schema_markdown=_core.ehl_contact_schema_markdown,
                        timings=("solve_seconds",)))

@@ -4,6 +4,7 @@
 
 #include "tribodyn/ehl/deformation.hpp"
 #include "tribodyn/ehl/rheology.hpp"
+#include "tribodyn/ehl/solve_progress.hpp"
 #include "tribodyn/tribology/materials.hpp"
 
 namespace tribodyn::ehl {
@@ -129,6 +130,10 @@ struct SolverOptions {
     /// between counts). 1: serial (the default; the engine's path evaluation already runs positions on several
     /// threads).
     int threads = 1;
+    /// Called after every multigrid cycle of solve_point_contact (and each block of sweeps on the coarsest grid)
+    /// with the estimated fraction done (solve_progress.hpp); empty: none. Runs on the solving thread; an
+    /// exception it throws ends the solve. The transient solver does not call it.
+    CycleHook on_cycle;
     int max_single_grid_sweeps = 200000;
     double single_grid_tolerance = 1e-6;  ///< single grid: stop when the relative central-film change per 100 sweeps is below
 };

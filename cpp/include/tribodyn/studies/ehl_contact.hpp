@@ -41,12 +41,16 @@ EhlContactCase load_ehl_contact_case(const std::string& path);
 ehl::PointContactInput ehl_contact_input(const EhlContactCase& c, std::size_t i);
 
 /// Solves point i. InputError / SolverError name the case file and the point (index and operating values).
-ehl::PointContactResult run_ehl_contact_point(const EhlContactCase& c, std::size_t i);
+/// on_cycle: the solver's cycle hook (ehl::SolverOptions::on_cycle; empty: none).
+ehl::PointContactResult run_ehl_contact_point(const EhlContactCase& c, std::size_t i,
+                                              const ehl::CycleHook& on_cycle = {});
 
-/// Every point on up to `threads` threads; progress(done, total) is called under a lock after each point.
-/// The first failing point's error (lowest index) is rethrown after all threads have stopped.
+/// Every point on up to `threads` threads. progress(done, total) is called under a lock after each point and
+/// during the solves, each time done has grown by 1 % of the points, with done = points finished + the estimated fractions of the running
+/// ones (SolveProgress::fraction). The first failing point's error (lowest index) is rethrown after all threads
+/// have stopped.
 std::vector<ehl::PointContactResult> run_ehl_contact_case(
-    const EhlContactCase& c, unsigned threads, const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const EhlContactCase& c, unsigned threads, const std::function<void(double, std::size_t)>& progress = {});
 
 /// The results layout shared by both front ends (docs/results.md): dimensions point, y, x.
 ResultSet ehl_contact_results(const EhlContactCase& c, const std::vector<ehl::PointContactResult>& results,
