@@ -191,6 +191,34 @@ TEST(EhlThermal, ThermalSolutionHeatsTheFilmAndThinsIt) {
     for (double t : th.temperature_mid_K) ASSERT_TRUE(std::isfinite(t) && t >= in.fluid.temperature_K - 1e-6);
 }
 
+TEST(EhlThermal, CycleHookCoversTheOuterIterations) {
+    // SolverOptions::on_cycle through a thermal solve (ProgressEstimate's outer-iteration branch): the
+    // isothermal pass maps to at most 15 % of the fraction, the outer iterations (numbered from 1) follow,
+    // the fraction never falls and stays <= 0.99, and the hook leaves the films bit-identical.
+    PointContactInput in = gear_like_case(0.5);  // ThermalSolutionHeatsTheFilmAndThinsIt's case (Ree-Eyring, 129 nodes)
+    in.thermal = true;
+    in.non_newtonian = true;
+    GridOptions g;
+    g.levels = 3;
+    std::vector<SolveProgress> seen;
+    SolverOptions o;
+    o.on_cycle = [&](const SolveProgress& p) { seen.push_back(p); };
+    const PointContactResult with = solve_point_contact(in, g, o), without = solve_point_contact(in, g);
+    EXPECT_EQ(with.central_film_m, without.central_film_m);
+    EXPECT_EQ(with.max_temperature_rise_K, without.max_temperature_rise_K);
+    ASSERT_FALSE(seen.empty());
+    int outer = 0;
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+        EXPECT_GE(seen[k].fraction, k ? seen[k - 1].fraction : 0.0);
+        EXPECT_LE(seen[k].fraction, 0.99);
+        EXPECT_GE(seen[k].outer_iteration, outer);  // outer iterations only go forward
+        outer = seen[k].outer_iteration;
+        if (outer == 0) EXPECT_LE(seen[k].fraction, 0.15);
+    }
+    EXPECT_GE(outer, 1);
+    EXPECT_GT(seen.back().fraction, 0.15);
+}
+
 TEST(EhlThermal, ThermalNeedsBothSurfacesMoving) {
     PointContactInput in = gear_like_case(2.0);  // u2 = 0
     in.thermal = true;
