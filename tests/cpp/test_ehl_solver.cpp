@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ehl_progress_record.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 #include "tribodyn/tribology/film_formulas.hpp"
@@ -197,23 +198,18 @@ TEST(EhlSolver, CycleHookReportsANonDecreasingFractionAndLeavesTheSolveUnchanged
     const PointContactInput in = moes_case(20.0, 10.0, 1.0, false);
     GridOptions g;
     g.levels = 3;
-    std::vector<SolveProgress> seen;
-    SolverOptions o;
-    o.on_cycle = [&](const SolveProgress& p) { seen.push_back(p); };
-    const PointContactResult with = solve_point_contact(in, g, o), without = solve_point_contact(in, g);
-    EXPECT_EQ(with.central_film_m, without.central_film_m);
-    EXPECT_EQ(with.minimum_film_m, without.minimum_film_m);
-    ASSERT_EQ(seen.size(), with.stats.history.size());
-    for (std::size_t k = 0; k < seen.size(); ++k) {
-        EXPECT_GE(seen[k].fraction, k ? seen[k - 1].fraction : 0.0);
-        EXPECT_LE(seen[k].fraction, 0.99);
-        EXPECT_EQ(seen[k].levels, 3);
-        EXPECT_EQ(seen[k].outer_iteration, 0);
+    const test::RecordedSolve r = test::solve_recording_progress(in, g);  // same bits, fraction in [0, 0.99], rising
+    const std::vector<SolveProgress>& seen = r.seen;
+    ASSERT_EQ(seen.size(), r.with.stats.history.size());
+    for (const SolveProgress& p : seen) {
+        EXPECT_EQ(p.levels, 3);
+        EXPECT_EQ(p.outer_iteration, 0);
     }
     EXPECT_EQ(seen.back().level, 2);
     EXPECT_GT(seen.back().target, 0.0);
     EXPECT_GT(seen.back().fraction, 0.5);  // the finest grid's cycles are most of the work
     // An exception from the hook ends the solve (a front end's Ctrl-C).
+    SolverOptions o;
     o.on_cycle = [](const SolveProgress&) { throw std::runtime_error("stop"); };
     EXPECT_THROW(solve_point_contact(in, g, o), std::runtime_error);
 }

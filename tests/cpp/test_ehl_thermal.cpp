@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ehl_ball_case.hpp"
+#include "ehl_progress_record.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 #include "tribodyn/ehl/thermal.hpp"
@@ -200,20 +201,15 @@ TEST(EhlThermal, CycleHookCoversTheOuterIterations) {
     in.non_newtonian = true;
     GridOptions g;
     g.levels = 3;
-    std::vector<SolveProgress> seen;
-    SolverOptions o;
-    o.on_cycle = [&](const SolveProgress& p) { seen.push_back(p); };
-    const PointContactResult with = solve_point_contact(in, g, o), without = solve_point_contact(in, g);
-    EXPECT_EQ(with.central_film_m, without.central_film_m);
-    EXPECT_EQ(with.max_temperature_rise_K, without.max_temperature_rise_K);
+    const test::RecordedSolve r = test::solve_recording_progress(in, g);  // same bits, fraction in [0, 0.99], rising
+    EXPECT_EQ(r.with.max_temperature_rise_K, r.without.max_temperature_rise_K);
+    const std::vector<SolveProgress>& seen = r.seen;
     ASSERT_FALSE(seen.empty());
     int outer = 0;
-    for (std::size_t k = 0; k < seen.size(); ++k) {
-        EXPECT_GE(seen[k].fraction, k ? seen[k - 1].fraction : 0.0);
-        EXPECT_LE(seen[k].fraction, 0.99);
-        EXPECT_GE(seen[k].outer_iteration, outer);  // outer iterations only go forward
-        outer = seen[k].outer_iteration;
-        if (outer == 0) EXPECT_LE(seen[k].fraction, 0.15);
+    for (const SolveProgress& p : seen) {
+        EXPECT_GE(p.outer_iteration, outer);  // outer iterations only go forward
+        outer = p.outer_iteration;
+        if (outer == 0) EXPECT_LE(p.fraction, 0.15);
     }
     EXPECT_GE(outer, 1);
     EXPECT_GT(seen.back().fraction, 0.15);
