@@ -3,7 +3,8 @@
 // (bench_ehl.cpp's case: E' = 220 GPa, Rx = Ry = 10 mm, eta0 = 0.04 Pa s, alpha = 2e-8 1/Pa; square grids
 // x in [-4.5, 1.5], y in [-3, 3]), finest grid 32 2^(levels-1) + 1 nodes a side (coarse_intervals_x 32),
 // or (coarse C) C 2^(levels-1) + 1.
-// Usage: bench_fft solve LEVELS THREADS [COARSE]   -> one line: grid, wall / CPU time, films, cycles, peak RSS
+// Usage: bench_fft solve LEVELS THREADS [COARSE [point|xline [MAX_CYCLES]]]   (COARSE 0: the default 32)
+//                                                   -> one line: grid, wall / CPU time, films, cycles, peak RSS
 //        bench_fft deform N THREADS REPEATS        -> the DC-FFT of one N^2 grid: build and mean apply time
 // Films are printed as %a too, so that runs can be compared bit for bit.
 #include <sys/resource.h>
@@ -73,9 +74,11 @@ int main(int argc, char** argv) {
     GridOptions g;
     g.side_margin = 2.0;
     g.levels = a;
-    if (argc > 4) g.coarse_intervals_x = std::atoi(argv[4]);
+    if (argc > 4 && std::atoi(argv[4]) > 0) g.coarse_intervals_x = std::atoi(argv[4]);
     SolverOptions o;
     o.threads = threads;
+    if (argc > 5) o.relaxation = std::strcmp(argv[5], "xline") == 0 ? RelaxationScheme::XLine : RelaxationScheme::Point;
+    if (argc > 6) o.max_cycles_per_level = std::atoi(argv[6]);
     const double t0 = now(), c0 = cpu_seconds();
     PointContactResult r;
     try {
