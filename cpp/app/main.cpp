@@ -17,6 +17,7 @@
 #include "progress.hpp"
 #include "result_file.hpp"
 #include "summary.hpp"
+#include "tribodyn/ehl/fftw_plans.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/io/case_reader.hpp"
 #include "tribodyn/studies/double_helical_results.hpp"
@@ -132,9 +133,9 @@ studies::ResultSet run_ehl_contact(io::CaseReader& r, const Options& o) {
         std::cout << o.case_path << ": valid (ehl_contact: " << c.points.size() << " point(s))\n";
         return {};
     }
+    // Points done, with the running points' estimated fractions (a bar moving through a long single solve).
     app::Progress bar("EHL points", "pt", double(c.points.size()), o.quiet);
-    const auto res =
-        studies::run_ehl_contact_case(c, o.threads, [&](size_t done, size_t) { bar.set(double(done)); });
+    const auto res = studies::run_ehl_contact_case(c, o.threads, [&](double done, size_t) { bar.set(done); });
     return studies::ehl_contact_results(c, res, kProducer);
 }
 
@@ -187,6 +188,7 @@ int main(int argc, char** argv) {
             std::cout << "tribodyn-run " << tribodyn::version() << "\n";
             if (o.version) {
                 for (const auto& [name, v] : tribodyn::build_dependencies()) std::cout << "  " << name << "  " << v << "\n";
+                std::cout << "  FFTW  " << tribodyn::ehl::fftw_library_version() << "\n";
                 std::cout << "  netCDF-C  " << tribodyn::app::netcdf_library_version() << "\n";
             } else {
                 std::cout << kUsage;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ehl_ball_case.hpp"
+#include "ehl_progress_record.hpp"
 #include "tribodyn/errors.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 #include "tribodyn/ehl/thermal.hpp"
@@ -189,6 +190,29 @@ TEST(EhlThermal, ThermalSolutionHeatsTheFilmAndThinsIt) {
     const std::size_t row = static_cast<std::size_t>((th.ny - 1) / 2) * th.nx;
     EXPECT_GT(th.temperature_surface_1_K[row + th.nx - 2], th.temperature_surface_1_K[row + 1]);
     for (double t : th.temperature_mid_K) ASSERT_TRUE(std::isfinite(t) && t >= in.fluid.temperature_K - 1e-6);
+}
+
+TEST(EhlThermal, CycleHookCoversTheOuterIterations) {
+    // SolverOptions::on_cycle through a thermal solve (ProgressEstimate's outer-iteration branch): the
+    // isothermal pass maps to at most 15 % of the fraction, the outer iterations (numbered from 1) follow,
+    // the fraction never falls and stays <= 0.99, and the hook leaves the films bit-identical.
+    PointContactInput in = gear_like_case(0.5);  // ThermalSolutionHeatsTheFilmAndThinsIt's case (Ree-Eyring, 129 nodes)
+    in.thermal = true;
+    in.non_newtonian = true;
+    GridOptions g;
+    g.levels = 3;
+    const test::RecordedSolve r = test::solve_recording_progress(in, g);  // same bits, fraction in [0, 0.99], rising
+    EXPECT_EQ(r.with.max_temperature_rise_K, r.without.max_temperature_rise_K);
+    const std::vector<SolveProgress>& seen = r.seen;
+    ASSERT_FALSE(seen.empty());
+    int outer = 0;
+    for (const SolveProgress& p : seen) {
+        EXPECT_GE(p.outer_iteration, outer);  // outer iterations only go forward
+        outer = p.outer_iteration;
+        if (outer == 0) EXPECT_LE(p.fraction, 0.15);
+    }
+    EXPECT_GE(outer, 1);
+    EXPECT_GT(seen.back().fraction, 0.15);
 }
 
 TEST(EhlThermal, ThermalNeedsBothSurfacesMoving) {
