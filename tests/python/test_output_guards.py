@@ -18,6 +18,9 @@ import tribodyn
 from tribodyn.output_path import check_output_path
 
 ROOT = Path(__file__).resolve().parents[2]
+# The child processes import the tribodyn this test imported (the installed package in CI, the checkout's
+# python/ with its built extension in a dev build), whatever the working directory.
+SAME_TRIBODYN = dict(os.environ, PYTHONPATH=str(Path(tribodyn.__file__).resolve().parents[1]))
 PLANETARY = ROOT / "tests" / "data" / "planetary_short.toml"
 HYPOID = ROOT / "tests" / "data" / "hypoid_short.toml"
 MESH = ROOT / "cases" / "data" / "hypoid_mesh_light_truck.toml"
@@ -82,7 +85,7 @@ def test_results_never_replace_what_is_there(tmp_path, front_end, request):
             cmd = [sys.executable, "-m", "tribodyn.cli", "run", str(case), "-o", str(out), "-q"]
         else:
             cmd = [request.getfixturevalue("app"), str(case), "-o", str(out), "--quiet"]
-        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120, cwd=ROOT / "python")
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env=SAME_TRIBODYN)
         lines = r.stderr.splitlines()
         assert r.returncode == 2, f"{name}: exit {r.returncode}\n{r.stderr[-800:]}"
         assert len(lines) == 1 and expected in lines[0] and f"-o {out}" in lines[0], f"{name}: {r.stderr}"
@@ -108,7 +111,7 @@ def test_a_write_that_fails_is_one_line_and_keeps_the_old_results(tmp_path, fron
         cmd = [sys.executable, "-m", "tribodyn.cli", "run", str(PLANETARY), "-o", str(out), "-q"]
     else:
         cmd = [request.getfixturevalue("app"), str(PLANETARY), "-o", str(out), "--quiet"]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT / "python", preexec_fn=_full_disk)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=SAME_TRIBODYN, preexec_fn=_full_disk)
     assert r.returncode == 1, r.stderr[-800:]
     lines = r.stderr.splitlines()
     assert len(lines) == 1 and f"{out}: the results file could not be written" in lines[0], r.stderr

@@ -17,7 +17,12 @@ from pathlib import Path
 import psutil
 import pytest
 
+import tribodyn
+
 ROOT = Path(__file__).resolve().parents[2]
+# The child processes import the tribodyn this test imported (the installed package in CI, the checkout's
+# python/ with its built extension in a dev build), whatever the working directory.
+SAME_TRIBODYN = dict(os.environ, PYTHONPATH=str(Path(tribodyn.__file__).resolve().parents[1]))
 HYPOID = ROOT / "tests" / "data" / "hypoid_short.toml"
 PLANETARY = ROOT / "tests" / "data" / "planetary_short.toml"
 
@@ -63,7 +68,7 @@ def _wait_for_cpu(p: subprocess.Popen) -> str:
 def _interrupt_during_run(cmd: list[str], sig: int, wait) -> tuple[int, str]:
     """Runs cmd, sends sig once wait(process) returns; returns (exit code, stderr) and fails unless it ends
     within STOP_S of the signal."""
-    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, cwd=ROOT / "python",
+    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, env=SAME_TRIBODYN,
                          start_new_session=True)
     seen = wait(p)
     assert p.poll() is None, "the run ended before the signal\n" + seen[-800:]
@@ -102,7 +107,7 @@ def test_sigterm_to_tribodyn_run_stops_its_pool_workers(tmp_path):
     case = tmp_path / "p.toml"   # several points, so the pool has work when the signal comes
     case.write_text(PLANETARY.read_text())
     cmd = [sys.executable, "-m", "tribodyn.cli", "run", str(case), "-o", str(tmp_path / "r.nc"), "-j", "2"]
-    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, cwd=ROOT / "python",
+    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, env=SAME_TRIBODYN,
                          start_new_session=True)
     deadline = time.monotonic() + 120
     workers = []
