@@ -103,14 +103,15 @@ def _plot(args) -> int:
 
     from tribodyn.compare_figures import all_planetary, plot_planetary_comparison
 
+    results, unreadable = {}, []
     if len(args.results) == 1 and not args.paper:
         ds = _load_results(args.results[0])
         if not all_planetary({args.results[0]: ds}):
             for p in _plot_any(ds, args.output, args):
                 print(f"wrote {p}")
             return 0
-    results, unreadable = {}, []
-    for r in args.results:
+        results[args.results[0]] = ds   # one `tribodyn sweep` file over case keys: compared below
+    for r in args.results if not results else ():
         try:
             results[r] = tribodyn.load(r)
         except (OSError, ValueError) as e:   # missing, or not a results file: name it, draw the rest

@@ -74,9 +74,9 @@ def _mesh_types(results: Mapping[str, xr.Dataset]) -> List[str]:
     return types
 
 
-def _worst_of_type(ds: xr.Dataset, kind: str):
-    meshes = [m for m in an.worst_meshes(ds) if an.mesh_type(m) == kind]
-    return meshes[0] if meshes else None
+def _worst_by_type(ds: xr.Dataset) -> Dict[str, str]:
+    """{mesh type: its worst planet} (:func:`tribodyn.analysis.worst_meshes`)."""
+    return {an.mesh_type(m): m for m in an.worst_meshes(ds)}
 
 
 def plot_planetary_comparison(results: Mapping[str, xr.Dataset], outdir: Union[str, Path],
@@ -104,24 +104,20 @@ def plot_planetary_comparison(results: Mapping[str, xr.Dataset], outdir: Union[s
         d = ds.sortby("vehicle_speed")
         v = d["vehicle_speed"].values * KMH
         modes = [str(m) for m in d["mode"].values]
-        for j, kind in enumerate(kinds):
-            mesh = _worst_of_type(d, kind)
-            if mesh is None:
-                continue
-            env = an.envelopes(d, mesh)
-            fmin = _min_film(d, mesh)
-            for m in modes:
-                style = dict(color=colours[k], lw=widths[k], ls=_STYLES.get(m, ":"), marker=_MARKERS[k % len(_MARKERS)],
-                             ms=3, mfc="white" if m != modes[0] else None,
-                             label=f"{labels[path]}, {mode_label(m)}")
+        worst = _worst_by_type(d)
+        for m in modes:
+            style = dict(color=colours[k], lw=widths[k], ls=_STYLES.get(m, ":"), marker=_MARKERS[k % len(_MARKERS)],
+                         ms=3, mfc="white" if m != modes[0] else None, label=f"{labels[path]}, {mode_label(m)}")
+            for j, kind in enumerate(kinds):
+                if kind not in worst:
+                    continue
+                env = an.envelopes(d, worst[kind])
                 axes[2 * j].plot(v, env["dte_peak_to_peak"].sel(mode=m).values * UM, **style)
+                fmin = _min_film(d, worst[kind])
                 if fmin is not None:
                     axes[2 * j + 1].plot(v, fmin.sel(mode=m).values * UM, **style)
-        if has_loss:
-            for m in modes:
-                axes[-1].plot(v, d["inefficiency"].sel(mode=m).values * 100.0, color=colours[k], lw=widths[k],
-                              ls=_STYLES.get(m, ":"), marker=_MARKERS[k % len(_MARKERS)], ms=3,
-                              mfc="white" if m != modes[0] else None)
+            if has_loss:
+                axes[-1].plot(v, d["inefficiency"].sel(mode=m).values * 100.0, **style)
     for j, kind in enumerate(kinds):
         name = kind.replace("_", "-")
         axes[2 * j].set_ylabel(f"{name}\nDTE p-p [µm]")
