@@ -60,6 +60,10 @@ void set_options(const std::string& text, SolverOptions& o, GridOptions& g) {
         else if (k == "switch_ratio") o.switch_ratio = v;
         else if (k == "pre_sweeps") o.pre_sweeps = static_cast<int>(v);
         else if (k == "post_sweeps") o.post_sweeps = static_cast<int>(v);
+        else if (k == "fine_post_sweeps") o.fine_post_sweeps = static_cast<int>(v);
+        else if (k == "fine_grid_intervals") o.fine_grid_intervals = static_cast<int>(v);
+        else if (k == "cycle_index") o.cycle_index = static_cast<int>(v);
+        else if (k == "top_single_visit") o.top_single_visit = v != 0;
         else if (k == "coarsest_sweeps") o.coarsest_sweeps = static_cast<int>(v);
         else if (k == "load_relaxation") o.load_relaxation = v;
         else if (k == "max_film_step") o.max_film_constant_step = v;
@@ -96,6 +100,10 @@ int main(int argc, char** argv) {
     SolverOptions options;
     GridOptions grid;
     if (argc > 5) set_options(argv[5], options, grid);
+    if (std::getenv("EHL_MAP_TRACE"))  // every cycle: level, cycle, residual, target
+        options.on_cycle = [](const SolveProgress& p) {
+            std::printf("#   level %d cycle %2d residual %.3e target %.3e\n", p.level, p.cycle, p.residual, p.target);
+        };
     std::printf("# Ry/Rx M L grid status cycles res_reduction res/disc hc/Nij hmin/hc grid_change time_s\n");
     int failed = 0, total = 0;
     for (double lv : levels)

@@ -191,7 +191,9 @@ void cycle(Context& c, int l) {
     for (int i = 0; i < F.nx; ++i) F.P[F.idx(i, 0)] = F.P[F.idx(i, F.ny - 1)] = 0.0;
     F.H00 += C.H00 - H00c;
     update_film_and_coefficients(F, c.sc, c.fluid);
-    for (int s = 0; s < c.opt.post_sweeps; ++s) {
+    const bool fine = F.nx - 1 >= c.opt.fine_grid_intervals && of.relaxation == RelaxationScheme::Point;
+    const int post = fine ? c.opt.fine_post_sweeps : c.opt.post_sweeps;
+    for (int s = 0; s < post; ++s) {
         relax(F, c.sc, c.fluid, of);
         count_sweep(c, F);
     }

@@ -155,6 +155,9 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     require(options.cycle_index == 1 || options.cycle_index == 2, "SolverOptions.cycle_index: expected 1 (V) or 2 (W)");
     require(options.pre_sweeps >= 0 && options.post_sweeps >= 0 && options.pre_sweeps + options.post_sweeps >= 1,
             "SolverOptions.pre_sweeps/post_sweeps: expected >= 0 with at least one sweep");
+    require(options.fine_post_sweeps >= 0 && options.pre_sweeps + options.fine_post_sweeps >= 1,
+            "SolverOptions.fine_post_sweeps: expected >= 0 with at least one sweep (with pre_sweeps)");
+    require(options.fine_grid_intervals >= 1, "SolverOptions.fine_grid_intervals: expected >= 1");
     require(options.load_relaxation > 0, "SolverOptions.load_relaxation: expected > 0");
     require(options.threads >= 1 && options.threads <= 64, "SolverOptions.threads: expected 1..64");
     const auto t0 = std::chrono::steady_clock::now();

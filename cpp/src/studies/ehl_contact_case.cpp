@@ -83,7 +83,10 @@ std::vector<KeySpec> make_schema() {
         real("solver.line_omega_gauss_seidel", "-", "0.3", 0, 1.5, "xline: relaxation factor of Gauss-Seidel nodes", true),
         real("solver.line_omega_jacobi", "-", "0.15", 0, 1, "xline: relaxation factor of distributed nodes", true),
         integer("solver.pre_sweeps", "2", 0, 20, "relaxations before the coarse-grid correction"),
-        integer("solver.post_sweeps", "1", 0, 20, "relaxations after it"),
+        integer("solver.post_sweeps", "1", 0, 20, "relaxations after it (grids coarser than solver.fine_grid_intervals)"),
+        integer("solver.fine_post_sweeps", "3", 0, 20,
+                "relaxations after it on grids with at least solver.fine_grid_intervals intervals in x (docs/ehl.md)"),
+        integer("solver.fine_grid_intervals", "512", 1, 65536, "intervals in x from which solver.fine_post_sweeps apply"),
         integer("solver.coarsest_sweeps", "10", 1, 1000, "relaxations on the coarsest grid"),
         real("solver.load_relaxation", "-", "0.1", 0, 1, "H00 -= c (w* - integral of P) on the coarsest grid", true),
         flag("solver.adaptive_load_relaxation", "false",
@@ -178,6 +181,8 @@ void read_grid_and_solver(io::CaseReader& r, EhlContactCase& c) {
     o.line_omega_jacobi = N("solver.line_omega_jacobi");
     o.pre_sweeps = I("solver.pre_sweeps");
     o.post_sweeps = I("solver.post_sweeps");
+    o.fine_post_sweeps = I("solver.fine_post_sweeps");
+    o.fine_grid_intervals = I("solver.fine_grid_intervals");
     o.coarsest_sweeps = I("solver.coarsest_sweeps");
     o.load_relaxation = N("solver.load_relaxation");
     o.adaptive_load_relaxation = r.boolean(spec("solver.adaptive_load_relaxation"));

@@ -98,7 +98,16 @@ struct SolverOptions {
     double omega_jacobi = 0.3;
     double switch_ratio = 0.3;     ///< Gauss-Seidel where (Poiseuille coefficient)/(wedge coefficient) >= this
     int pre_sweeps = 2;
-    int post_sweeps = 1;
+    int post_sweeps = 1;           ///< after the coarse-grid correction, on grids coarser than fine_grid_intervals
+    /// Post sweeps of the point relaxation on the grids with at least fine_grid_intervals intervals in x. On fine
+    /// grids the residual stalled in a period-2 cycle at 3-12x the truncation error with the film steady to 1e-6:
+    /// the near-cavitated fringe of the outlet front by the side edges (P ~ 1e-7 p_h), which the coarse-grid
+    /// correction does not reach (it is added only where P > 0). Three sweeps there settle most of it
+    /// (benchmarks/ehl/README.md "Fine-grid post sweeps"). From 512 intervals: on 257 nodes they moved which
+    /// map points fail without fewer failing (9 of 48 either way); x-lines keep post_sweeps (three stalled the
+    /// double-helical tooth contact on 257 x 369 for 40 cycles).
+    int fine_post_sweeps = 3;
+    int fine_grid_intervals = 512;
     int cycle_index = 2;           ///< 1: V-cycle, 2: W-cycle
     bool top_single_visit = false; ///< true: the top grid of a cycle visits the next coarser one once (faster, less robust)
     int coarsest_sweeps = 10;
