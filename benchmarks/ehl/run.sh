@@ -7,6 +7,8 @@
 #   gear-line  bench_ehl_gear.cpp line: x-line against point relaxation, same process -> results_gear_line.txt
 #   traction  bench_ehl_traction.cpp: Ree-Eyring traction curves of cases/ehl_srr_sweep.toml -> results_traction.txt
 #   gear-angled  bench_ehl_gear.cpp angled: Ry/Rx 21 at +-45 deg on grids sized by the minor axis -> results_gear_angled.txt
+#   thermal-speed  bench_ehl_thermal_speed.cpp: thermal Ree-Eyring ball on disc at 10 / 20 m/s, SRR 0-1.5, on
+#        65 x 57 and 129 x 113 (issue 11) -> results_thermal_speed.txt
 #   map LEVELS RATIOS [M] [L]  ehl_map.cpp: convergence map of the default options (nice 10) -> stdout
 #        e.g. run.sh map 3,4 1,5   (M 5..1000 x L 0..20 on 129 and 257 nodes in x, Ry/Rx 1 and 5)
 set -euo pipefail
@@ -18,14 +20,19 @@ bench=bench_ehl
 [ "$mode" = gear ] || [ "$mode" = gear-line ] || [ "$mode" = gear-angled ] && bench=bench_ehl_gear
 [ "$mode" = traction ] && bench=bench_ehl_traction
 [ "$mode" = map ] && bench=ehl_map
+[ "$mode" = thermal-speed ] && bench=bench_ehl_thermal_speed
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRIBODYN_BUILD_APP=OFF -DTRIBODYN_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" --target tribodyn -j1
-g++ -std=c++17 -O3 -I "$root/cpp/include" $(pkg-config --cflags eigen3 2>/dev/null) "$here/$bench.cpp" "$build/libtribodyn.a" -ltomlplusplus -o "$build/$bench"
+g++ -std=c++17 -O3 -I "$root/cpp/include" $(pkg-config --cflags eigen3 2>/dev/null) "$here/$bench.cpp" "$build/libtribodyn.a" -ltomlplusplus -lfftw3_threads -lfftw3 -lpthread -o "$build/$bench"
 machine() { echo "date: $(date -u +%FT%TZ)"; echo "commit: $(git -C "$root" rev-parse --short HEAD)"; echo "nproc: $(nproc)";
   lscpu | grep -E 'Model name|^CPU\(s\)|L2|L3'; uptime; }
 if [ "$mode" = map ]; then
   shift
   { machine; nice -n 10 "$build/$bench" "$@"; }
+elif [ "$mode" = thermal-speed ]; then
+  { machine; taskset -c 0 "$build/$bench"; } > "$here/results_thermal_speed.txt.tmp"
+  mv "$here/results_thermal_speed.txt.tmp" "$here/results_thermal_speed.txt"
+  cat "$here/results_thermal_speed.txt"
 elif [ "$mode" = gear-line ]; then
   { machine; taskset -c 0 "$build/$bench" line; } | tee "$here/results_gear_line.txt"
 elif [ "$mode" = traction ]; then

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ehl_blok_estimate.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 #include "tribodyn/ehl/thermal.hpp"
 #include "tribodyn/tribology/film_formulas.hpp"
@@ -106,26 +107,12 @@ TEST(EhlThermal, SurfaceFlashTemperatureFollowsBlok) {
     // solver has a skewed Eyring traction, a film conductance between the surfaces (the slower surface
     // runs hotter) and ~1 % convection: the mean of the two surfaces within 25 % (measured 1.10; solid 1
     // 0.94, solid 2 1.25).
-    const PointContactInput base = thermal_case(5.0, 0.5);
-    PointContactInput in = base;
+    PointContactInput in = thermal_case(5.0, 0.5);
     in.non_newtonian = true;
     const PointContactResult r = solve_point_contact(in, grid_129());
-    const double a = r.hertz_half_width_x_m, du = std::abs(in.speed_1_m_s - in.speed_2_m_s);
-    const double dx = r.x_m[1] - r.x_m[0], T0 = in.fluid.temperature_K;
-    const std::size_t row = static_cast<std::size_t>((r.ny - 1) / 2) * r.nx;
-    double heat_per_length = 0.0, rise_1 = 0.0, rise_2 = 0.0;
-    for (int i = 0; i < r.nx; ++i) {
-        heat_per_length += std::abs(r.traction_Pa[row + i]) * du * dx;
-        rise_1 = std::max(rise_1, r.temperature_surface_1_K[row + i] - T0);
-        rise_2 = std::max(rise_2, r.temperature_surface_2_K[row + i] - T0);
-    }
-    const tribology::Solid& s = in.solid_1;
-    const double q_mean = heat_per_length / (2.0 * a);
-    const double blok = 1.11 * q_mean * std::sqrt(2.0 * a) /
-                        (std::sqrt(s.density_kg_m3 * s.heat_capacity_J_kgK * s.conductivity_W_mK) *
-                         (std::sqrt(in.speed_1_m_s) + std::sqrt(in.speed_2_m_s)));
-    EXPECT_NEAR(0.5 * (rise_1 + rise_2) / blok, 1.0, 0.25);
-    EXPECT_GT(rise_2, rise_1);  // the slower surface receives the heat over a longer time
+    const test::BlokComparison b = test::blok_flash_temperature(r, in);
+    EXPECT_NEAR(b.mean_ratio(), 1.0, 0.25);
+    EXPECT_GT(b.rise_2_K, b.rise_1_K);  // the slower surface receives the heat over a longer time
 }
 
 TEST(EhlThermal, PureRollingFilmReductionGrowsWithThermalLoading) {

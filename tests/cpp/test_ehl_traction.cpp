@@ -13,28 +13,15 @@
 
 #include <cmath>
 
+#include "ehl_ball_on_disc.hpp"
+#include "ehl_blok_estimate.hpp"
 #include "tribodyn/ehl/point_contact.hpp"
 
 using namespace tribodyn::ehl;
 
 namespace {
 
-PointContactInput ball_on_disc(double mean_speed_m_s, double slide_to_roll, double tau0_Pa = 5e6) {
-    PointContactInput in;
-    in.load_N = 200.0;
-    in.radius_x_m = in.radius_y_m = 19.05e-3;
-    in.reduced_modulus_Pa = 200e9 / (1.0 - 0.3 * 0.3);
-    in.speed_1_m_s = mean_speed_m_s * (1.0 + 0.5 * slide_to_roll);
-    in.speed_2_m_s = mean_speed_m_s * (1.0 - 0.5 * slide_to_roll);
-    in.fluid.viscosity_Pa_s = 0.04;
-    in.fluid.pressure_viscosity_per_Pa = 2e-8;
-    in.fluid.roelands_S0 = 1.1;
-    in.fluid.temperature_K = 313.15;
-    in.fluid.thermal_expansion_per_K = 6.5e-4;
-    in.fluid.eyring_stress_Pa = tau0_Pa;
-    in.non_newtonian = true;
-    return in;
-}
+using tribodyn::test::ball_on_disc;
 
 GridOptions grid_129() {
     GridOptions g;
@@ -151,11 +138,10 @@ TEST(EhlTraction, ThermalReeEyringAt10MetresPerSecondAndSrr1Converges) {
     // and the surface temperatures were updated explicitly against a wall flux that falls as they rise (now
     // implicit in the moving source's own cell). Coarse grid (33 x 29: the test checks the iteration, not the
     // film). SRR 0.3 against conservation: heat generated = into both solids + convected, 1 % (measured
-    // 0.9993, +100 K). SRR 1 against thermal softening: mu below 0.7 x the isothermal Eyring mu of the same
-    // contact and grid (measured 0.0239 against 0.052, +257 K, 12 outer iterations). Its energy balance is
-    // NOT checked: it closes to 0.42 here and 0.77 on 65 x 57 (docs/ehl.md: the reported dissipation uses the
-    // raw pressure gradient, the energy equation the flux-controlled one, which differ where the Eyring
-    // factor of the exit spike has not settled; the outer stop looks at the films).
+    // 0.9993, +100 K). SRR 1 against conservation, 1 % (measured 0.9961; before the energy equation's shear
+    // heat was linearized in T it closed to 0.42, the temperatures of that iteration not converged: mu 0.0239,
+    // +257 K, 12 outer iterations) and thermal softening: mu below 0.7 x the isothermal Eyring mu of the same
+    // contact and grid (measured 0.0132 against 0.0523, +179 K, 8 outer iterations).
     GridOptions g;
     g.levels = 2;
     g.coarse_intervals_x = 16;
@@ -169,8 +155,58 @@ TEST(EhlTraction, ThermalReeEyringAt10MetresPerSecondAndSrr1Converges) {
     PointContactInput in = ball_on_disc(10.0, 1.0);
     in.thermal = true;
     const PointContactResult r = solve_point_contact(in, g);
+    const double r_sources = r.heat_generated_W + r.heat_compression_W;
+    const double r_sinks = r.heat_to_solid_1_W + r.heat_to_solid_2_W + r.heat_convected_W + r.heat_sideways_W;
+    EXPECT_NEAR(r_sinks / r_sources, 1.0, 0.01);
     const PointContactResult iso = solve_point_contact(ball_on_disc(10.0, 1.0), g);
     EXPECT_LT(r.friction_coefficient, 0.7 * iso.friction_coefficient);
     EXPECT_GT(r.max_temperature_rise_K, a.max_temperature_rise_K);
     EXPECT_LT(r.max_temperature_rise_K, 1000.0);
+}
+
+namespace {
+
+/// Issue 11 item 3: thermal Ree-Eyring at SRR 1.5 and u_m = `mean_speed_m_s` on 65 x 57 (before the shear heat
+/// of the energy equation was linearized in T, 20 m/s passed 2000 K in its first energy solve), with SRR 0.1
+/// and the isothermal Eyring solve of SRR 1.5 on the same grid, against references independent of the iteration:
+///  - conservation: heat generated + compression = into both solids + convected + sideways, 1 % (measured
+///    0.9963 at 10 m/s, 0.9909 at 20 m/s; 0.9981 / 0.9952 on 129 x 113, benchmarks/ehl/results_thermal_speed.txt);
+///  - thermal softening (Johnson & Tevaarwerk 1977; Evans & Johnson 1986, the thermal regime of the traction
+///    map at high sliding speed): mu(1.5) < 0.7 mu(0.1), past the maximum (measured 0.49, 0.57), and
+///    < 0.35 x the isothermal Eyring mu of SRR 1.5 (measured 0.19, 0.13);
+///  - the centre-row surface temperatures against Jaeger's fast band source with each surface's share of the
+///    heat (tribodyn::test::blok_flash_temperature), in the 25 % band of EhlThermal.SurfaceFlashTemperatureFollowsBlok
+///    (measured fast / slow surface 0.99 / 1.15 at 10 m/s, 1.02 / 1.19 at 20 m/s; the heat splits 0.53 / 0.47).
+///    Blok's equal-temperature partition does not hold at this speed ratio (u1 / u2 = 7): the film between the
+///    surfaces shares the heat nearly equally, and the mean of the two rises is 1.34 / 1.39 x Blok's estimate,
+///    as an equal split predicts ((sqrt u1 + sqrt u2)^2 / (4 sqrt(u1 u2)) = 1.26).
+void check_thermal_srr_1_5(double mean_speed_m_s) {
+    GridOptions g;
+    g.levels = 2;
+    PointContactInput in = ball_on_disc(mean_speed_m_s, 1.5);
+    in.thermal = true;
+    const PointContactResult r = solve_point_contact(in, g);
+    const double sources = r.heat_generated_W + r.heat_compression_W;
+    const double sinks = r.heat_to_solid_1_W + r.heat_to_solid_2_W + r.heat_convected_W + r.heat_sideways_W;
+    EXPECT_NEAR(sinks / sources, 1.0, 0.01);
+    PointContactInput low = ball_on_disc(mean_speed_m_s, 0.1);
+    low.thermal = true;
+    const PointContactResult a = solve_point_contact(low, g);
+    const PointContactResult iso = solve_point_contact(ball_on_disc(mean_speed_m_s, 1.5), g);
+    EXPECT_LT(r.friction_coefficient, 0.7 * a.friction_coefficient);
+    EXPECT_LT(r.friction_coefficient, 0.35 * iso.friction_coefficient);
+    const tribodyn::test::BlokComparison b = tribodyn::test::blok_flash_temperature(r, in);
+    EXPECT_NEAR(b.rise_1_K / b.jaeger_1_K, 1.0, 0.25);
+    EXPECT_NEAR(b.rise_2_K / b.jaeger_2_K, 1.0, 0.25);
+    EXPECT_GT(r.max_temperature_rise_K, a.max_temperature_rise_K);
+}
+
+}  // namespace
+
+TEST(EhlTraction, ThermalReeEyringAt10MetresPerSecondAndSrr15Converges) {
+    check_thermal_srr_1_5(10.0);
+}
+
+TEST(EhlTraction, ThermalReeEyringAt20MetresPerSecondAndSrr15Converges) {
+    check_thermal_srr_1_5(20.0);
 }

@@ -15,6 +15,7 @@ namespace {
 constexpr double kEnergyToleranceK = 0.01;       ///< largest temperature change of the last sweep [K]
 constexpr double kEnergyRelativeTolerance = 0.01;  ///< ... or this fraction of the first sweep's change
 constexpr int kMaxEnergySweeps = 30;
+constexpr double kMinEnergyRelaxation = 1.0 / 8.0;  ///< floor of the temperature relaxation of a non-contracting sweep
 }  // namespace
 
 OuterCoupling::OuterCoupling(const PointContactInput& in, const SolverOptions& opt)
@@ -41,17 +42,24 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
     Level& F = levels.back();
     if (generalized_) {
         update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
-        if (in.thermal && !isothermal_start_) {
+        if (in.thermal) {
             // The energy equation is converged for the current pressure and film (at most 30 sweeps): stopping
             // after a fixed few left the outer iteration to judge convergence on a lagging temperature. To 0.01 K,
             // or to 1 % of the first sweep's change when that is larger (how far the new P and H move the
             // temperature, which the next outer iteration moves again): measured on the thermal Ree-Eyring
             // 129^2 case (benchmarks/ehl/bench_ehl_thermal_eyring.cpp) 14 instead of 24 sweeps, film +2.4e-5,
             // temperature rise +3e-5 relative, the same outer iterations.
-            double tolerance_K = kEnergyToleranceK;
+            double tolerance_K = kEnergyToleranceK, last_dT = INFINITY, relax_T = 1.0;
             for (int sweep = 0; sweep < kMaxEnergySweeps; ++sweep) {
-                const double dT = update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_);
+                // The full (unrelaxed) change of the sweep: what the stop and the contraction test look at.
+                const double dT = update_temperature(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relax_T) / relax_T;
                 if (sweep == 0) tolerance_K = std::max(kEnergyToleranceK, kEnergyRelativeTolerance * dT);
+                // A sweep that does not contract the change halves the temperature relaxation (the film columns
+                // then move by that share of their change). Measured: 20 m/s, SRR 1.5, 129 x 113, second outer
+                // iteration: changes of 320-420 K sweep after sweep, alternating between two hot spots (x = -0.14 a
+                // and 0.70 a), then 1.5e4 K.
+                if (dT > 0.8 * last_dT) relax_T = std::max(0.5 * relax_T, kMinEnergyRelaxation);
+                last_dT = dT;
                 if (dT < tolerance_K) break;
             }
             update_generalized_factors(F, sc, in.fluid, in.speed_1_m_s, in.speed_2_m_s, th_, st_, relaxation_);
@@ -89,7 +97,6 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
 
 void OuterCoupling::start(double central, double minimum, const SolverOptions& cycle_options, bool warm) {
     omega_floor_ = cycle_options.omega_gauss_seidel / 8.0;
-    isothermal_start_ = th_.thermal && th_.non_newtonian && !warm;
     warm_ = warm;
     prev_c_ = central;
     prev_m_ = minimum;
@@ -108,17 +115,16 @@ bool OuterCoupling::converged(double central, double minimum, double pa_change, 
     auto period_two = [tolerance](double d, double d_last, double film) {
         return d * d_last < 0.0 && std::abs(d) > 0.5 * std::abs(d_last) && std::abs(d) > tolerance * std::abs(film);
     };
-    // Thermal Ree-Eyring starts isothermal: the energy equation on the Newtonian exit spike (shear heat
-    // tau0/eta sinh(tau/tau0) tau at the Poiseuille stress of the spike) gave NaN temperatures in the first
-    // outer iteration at 10 m/s (SRR 0.1-1). It is switched on once the isothermal films are within 10x the
-    // tolerance, and the iteration continues from there.
-    const double tol = isothermal_start_ ? 10.0 * tolerance : tolerance;
-    // The isothermal start ends on the films alone: the asperity pressure (relaxed 1/2) settles in the thermal
-    // phase, which tests it (the double-helical sun-planet contact, asperity share ~1e-3: the films were within
-    // 10 x the tolerance after 3 isothermal outer iterations, the asperity pressure after 8).
+    // Thermal Ree-Eyring iterates with the energy equation from the first outer iteration. It used to start
+    // isothermal (the energy equation then gave NaN temperatures on the Newtonian exit spike at 10 m/s,
+    // before its shear heat was linearized, thermal.cpp) and switched on the energy equation once the films were
+    // within 10 x the tolerance; at 20 m/s, SRR >= 1 the damped isothermal Eyring iteration met that test on
+    // a transient state (P = 2.07 at x = -0.75 a after 9 outer iterations, 65 x 57, where its converged
+    // maximum is 1.25) and the energy solve started from there diverged.
+    const double tol = tolerance;
     bool done = error(dc, iterations_ > 1 ? last_dc_ : 0.0) < tol * std::abs(central) &&
                 error(dm, iterations_ > 1 ? last_dm_ : 0.0) < tol * std::abs(minimum) &&
-                (isothermal_start_ || pa_change <= tol);
+                pa_change <= tol;
     // A period-2 cycle that the damping at its floors does not remove is the multigrid's own limit cycle
     // (measured: isothermal SRR 1.5 at 2 m/s and thermal SRR 1 at 2 m/s repeat two states to 6 digits,
     // hc +-0.23 % and +-0.13 %, with w = 1/16 and omega = 0.075). Accepted when the two states differ by
@@ -130,10 +136,6 @@ bool OuterCoupling::converged(double central, double minimum, double pa_change, 
         std::abs(central - prev2_c_) < tol * std::abs(central) && std::abs(minimum - prev2_m_) < tol * std::abs(minimum) &&
         pa_change <= tol)
         done = true;
-    if (done && isothermal_start_) {
-        isothermal_start_ = false;
-        done = false;
-    }
     // Measured (isothermal Ree-Eyring, SRR 1, 2 m/s, 129^2): the FAS cycles on frozen factors ran into a
     // limit cycle (hc +-15 %, load error +-1.5 %) at the default relaxation factors and converged
     // monotonically with them halved; so the cycles are damped first, the factor iteration second.

@@ -387,10 +387,31 @@ double wall_flux_slope(const Fluid& f, const RowFlow& r, int nz, int i, int zw, 
     return f.conductivity_W_mK / dz + 0.5 * dz * rc0 / (h * dx) * (std::max(mw, 0.0) + std::max(-me, 0.0)) +
            rc0 * std::max(V, 0.0);
 }
+
+/// -d ln(column shear heat) / dT [1/K] at node i of row r under a uniform shift of the column's temperatures,
+/// at the row's pressure gradient (>= 0): the slope of the energy equation's source linearization.
+double column_heat_slope(const RowFlow& r, int i, int nz, const Fluid& f, double u1, double u2, bool eyring,
+                         const double* T) {
+    constexpr double kShiftK = 1.0;
+    thread_local FilmLayers shifted;
+    thread_local std::vector<double> Ts, us, heat;
+    Ts.resize(nz);
+    us.resize(nz);
+    heat.resize(nz);
+    for (int z = 0; z < nz; ++z) Ts[z] = T[z] + kShiftK;
+    shifted.at(r.p[i], Ts.data(), nz, f);
+    cross_film_layers(shifted, r.h[i], r.px[i], nz, u1, u2, f, eyring, us.data(), heat.data());
+    double q0 = 0.0, q1 = 0.0;
+    for (int z = 0; z < nz; ++z) {
+        q0 += layer_width(z, nz) * r.heat[i * nz + z];
+        q1 += layer_width(z, nz) * heat[z];
+    }
+    return q0 > 0.0 && q1 > 0.0 ? std::max(-std::log(q1 / q0) / kShiftK, 0.0) : 0.0;
+}
 }  // namespace
 
 double update_temperature(const Level& L, const Scales& sc, const Fluid& f, double u1, double u2, const ThermalInput& th,
-                          ThermalState& st) {
+                          ThermalState& st, double relaxation) {
     if (!(u1 > 0.0 && u2 > 0.0))
         throw InputError("thermal EHL: speed_1_m_s and speed_2_m_s must both be > 0 (both solids move through the contact; "
                          "the fast-moving heat source model is used for their surface temperatures)");
@@ -402,12 +423,12 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
     // threads with per-thread scratch, the same result for any thread count.
     struct Scratch {
         RowFlow r;
-        std::vector<double> a, b, c, d, q1, q2, r1, r2, g1, g2;
+        std::vector<double> a, b, c, d, q1, q2, r1, r2, g1, g2, Tnew;
         double max_change = 0.0;
     };
     std::vector<Scratch> scratch(static_cast<std::size_t>(std::max(th.threads, 1)));
     for (Scratch& w : scratch) {
-        w.a.resize(nz), w.b.resize(nz), w.c.resize(nz), w.d.resize(nz);
+        w.a.resize(nz), w.b.resize(nz), w.c.resize(nz), w.d.resize(nz), w.Tnew.resize(nz);
         w.q1.resize(nx), w.q2.resize(nx), w.r1.resize(nx), w.r2.resize(nx);
         w.g1.assign(nx, 0.0), w.g2.assign(nx, 0.0);
     }
@@ -415,7 +436,7 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
         Scratch& w = scratch[static_cast<std::size_t>(t)];
         RowFlow& r = w.r;
         std::vector<double>&a = w.a, &b = w.b, &c = w.c, &d = w.d, &q1 = w.q1, &q2 = w.q2, &r1 = w.r1, &r2 = w.r2,
-        &g1 = w.g1, &g2 = w.g2;
+        &g1 = w.g1, &g2 = w.g2, &Tnew = w.Tnew;
         double& max_change = w.max_change;
         for (int outer = 0; outer < 3; ++outer) {
             row_flow(L, sc, f, u1, u2, th.non_newtonian, st, j, r);
@@ -430,6 +451,7 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
                 const double dz = h / (nz - 1), cz = kf / (dz * dz);
                 T[0] = st.surface_1_K[k];
                 T[nz - 1] = st.surface_2_K[k];
+                const double slope = column_heat_slope(r, i, nz, f, u1, u2, th.non_newtonian, T);
                 // rho c [u dT/dx|zeta + omega dT/dzeta] = k d2T/dz2 + tau gamma_dot + T D_T Dp/Dt. Convection in the
                 // conservative upwind form (face flux times the upwind-minus-local temperature, i.e. the flux
                 // divergence less T times the discrete continuity), so that the enthalpy balance closes; the
@@ -444,7 +466,14 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
                     a[z] = -cz - in_b;
                     c[z] = -cz - in_t;
                     b[z] = 2.0 * cz + in_w + in_e + in_b + in_t + std::max(-comp, 0.0);
-                    d[z] = r.heat[i * nz + z] + in_w * st.T[(k - 1) * nz + z] + in_e * st.T[(k + 1) * nz + z] +
+                    // Shear heat linearized in T (Patankar's source linearization S = S* - s S* (T - T*), slope
+                    // <= 0; s = column_heat_slope): the heat falls steeply as the film warms (Roelands viscosity;
+                    // Eyring stress tau0 ln(2 eta gamma_dot / tau0), Newtonian below tau0), and the lagged heat
+                    // overshot (measured: 20 m/s, SRR 1.5, 65 x 57: from the isothermal heat the first pass reached
+                    // 4100 K, the converged film peaks at +284 K). At convergence T = T*: the lagged scheme's solution.
+                    const double sp = slope * r.heat[i * nz + z];
+                    b[z] += sp;
+                    d[z] = r.heat[i * nz + z] + sp * T[z] + in_w * st.T[(k - 1) * nz + z] + in_e * st.T[(k + 1) * nz + z] +
                            std::max(comp, 0.0) * T[z];
                     if (st.time_coefficient_per_s > 0.0) {  // transient: rho c dT/dt (see ThermalState)
                         const double ct = rc0 * r.rho[i * nz + z] * st.time_coefficient_per_s;
@@ -459,13 +488,14 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
                     b[z] -= w * c[z - 1];
                     d[z] -= w * d[z - 1];
                 }
-                double Tn = d[nz - 2] / b[nz - 2];
-                max_change = std::max(max_change, std::abs(Tn - T[nz - 2]));
-                T[nz - 2] = Tn;
-                for (int z = nz - 3; z >= 1; --z) {
-                    Tn = (d[z] - c[z] * T[z + 1]) / b[z];
-                    max_change = std::max(max_change, std::abs(Tn - T[z]));
-                    T[z] = Tn;
+                // Back substitution; the column then moves by `relaxation` of its change (OuterCoupling lowers it
+                // when the sweeps stop contracting).
+                Tnew[nz - 2] = d[nz - 2] / b[nz - 2];
+                for (int z = nz - 3; z >= 1; --z) Tnew[z] = (d[z] - c[z] * Tnew[z + 1]) / b[z];
+                for (int z = 1; z < nz - 1; ++z) {
+                    const double dT = relaxation * (Tnew[z] - T[z]);
+                    max_change = std::max(max_change, std::abs(dT));
+                    T[z] += dT;
                 }
                 q1[i] = wall_flux(L, f, r, st, i, j, 0, dx);
                 q2[i] = wall_flux(L, f, r, st, i, j, nz - 1, dx);

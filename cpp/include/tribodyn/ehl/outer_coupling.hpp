@@ -38,10 +38,9 @@ public:
     /// halves the relaxation factors of the cycles in `cycle_options` (down to 1/8 of those start() saw),
     /// then the relaxation of the generalized factors (down to 1/16); a period-2 cycle that persists at
     /// both floors is accepted when its two states differ by < 5 x `tolerance` and drift by < `tolerance`
-    /// over two iterations (the multigrid's own limit cycle; docs/ehl.md). Thermal Ree-Eyring iterates
-    /// isothermally until the films are within 10 x `tolerance`, then with the energy equation.
-    /// `warm`: the iteration continues from a warm-start state (restore()), so thermal Ree-Eyring does not begin
-    /// isothermally.
+    /// over two iterations (the multigrid's own limit cycle; docs/ehl.md).
+    /// `warm`: the iteration continues from a warm-start state (restore()); a mixed warm start's first update
+    /// then takes the asperity pressure of its film unrelaxed.
     void start(double central, double minimum, const SolverOptions& cycle_options, bool warm = false);
     /// Warm start: the temperatures and the factor relaxation of a converged state (warm_start.hpp).
     void restore(ThermalState thermal, double relaxation) {
@@ -74,7 +73,6 @@ private:
     double prev_c_ = 0, prev_m_ = 0, last_dc_ = 0, last_dm_ = 0;  ///< films and signed changes of the last iteration
     double prev2_c_ = 0, prev2_m_ = 0;  ///< films two iterations back
     double omega_floor_ = 0;  ///< lowest Gauss-Seidel factor the oscillation control may set
-    bool isothermal_start_ = false;  ///< thermal Ree-Eyring: energy equation held off until the Eyring films settle
     int iterations_ = 0;
     bool warm_ = false;  ///< started from a warm-start state (start())
 };
