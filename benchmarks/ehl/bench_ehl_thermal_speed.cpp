@@ -57,13 +57,19 @@ int main(int argc, char** argv) {
                     const double sink = r.heat_to_solid_1_W + r.heat_to_solid_2_W + r.heat_convected_W + r.heat_sideways_W;
                     std::snprintf(grid, sizeof grid, "%dx%d", r.nx, r.ny);
                     // Baseline in the same process: the isothermal Ree-Eyring solve of the same point and grid.
-                    const PointContactInput iso_in = tribodyn::test::ball_on_disc(um, srr);
+                    // (Its SolverError is printed in place of its mu: isothermal Ree-Eyring diverges at 10 m/s, SRR 1.5
+                    // on 129 x 113.)
                     const auto t1 = std::chrono::steady_clock::now();
-                    const PointContactResult iso = solve_point_contact(iso_in, g);
+                    char iso_mu[32] = "failed";
+                    try {
+                        const PointContactResult iso = solve_point_contact(tribodyn::test::ball_on_disc(um, srr), g);
+                        std::snprintf(iso_mu, sizeof iso_mu, "%.5f", iso.friction_coefficient);
+                    } catch (const tribodyn::SolverError&) {
+                    }
                     const double t_iso = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-                    std::printf("%-6g %-5g %-9s %5d %8.5f %9.1f %9.1f %9.1f %8.4f %8.1f %8.5f %8.1f\n", um, srr, grid,
+                    std::printf("%-6g %-5g %-9s %5d %8.5f %9.1f %9.1f %9.1f %8.4f %8.1f %8s %8.1f\n", um, srr, grid,
                                 r.thermal_iterations, r.friction_coefficient, r.max_temperature_rise_K, r.central_film_m * 1e9,
-                                r.minimum_film_m * 1e9, src != 0.0 ? sink / src : 1.0, t, iso.friction_coefficient, t_iso);
+                                r.minimum_film_m * 1e9, src != 0.0 ? sink / src : 1.0, t, iso_mu, t_iso);
                 } catch (const std::exception& e) {
                     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                     std::string msg = e.what();
