@@ -452,7 +452,8 @@ double update_temperature(const Level& L, const Scales& sc, const Fluid& f, doub
                 T[0] = st.surface_1_K[k];
                 T[nz - 1] = st.surface_2_K[k];
                 // The slope of the first pass serves the call's three (it changes slowly; one cross-film solve per
-                // node and call instead of per pass: the timing case of bench_ehl_thermal_eyring.cpp 2.9 -> 2.5 s CPU, the same result).
+                // node and call instead of per pass: the timing case of bench_ehl_thermal_eyring.cpp 2.9 -> 2.5 s
+                // CPU, the same result).
                 if (outer == 0) slopes[i] = column_heat_slope(r, i, nz, f, u1, u2, th.non_newtonian, T);
                 const double slope = slopes[i];
                 // rho c [u dT/dx|zeta + omega dT/dzeta] = k d2T/dz2 + tau gamma_dot + T D_T Dp/Dt. Convection in the
