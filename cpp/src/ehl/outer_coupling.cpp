@@ -57,7 +57,7 @@ double OuterCoupling::update(std::vector<Level>& levels, const Scales& sc, const
                 // A sweep that does not contract the change halves the temperature relaxation (the film columns
                 // then move by that share of their change). Measured: 20 m/s, SRR 1.5, 129 x 113, second outer
                 // iteration: changes of 320-420 K sweep after sweep, alternating between two hot spots (x = -0.14 a
-                // and 0.70 a), then 1.5e4 K.
+                // and 0.70 a), then 1.8e4 K.
                 if (dT > 0.8 * last_dT) relax_T = std::max(0.5 * relax_T, kMinEnergyRelaxation);
                 last_dT = dT;
                 if (dT < tolerance_K) break;
