@@ -6,9 +6,13 @@
 // Usage: bench_fft solve LEVELS THREADS [COARSE [point|xline [MAX_CYCLES]]]   (COARSE 0: the default 32)
 //                                                   -> one line: grid, wall / CPU time, films, cycles, peak RSS
 //        bench_fft deform N THREADS REPEATS        -> the DC-FFT of one N^2 grid: build and mean apply time
-// Films are printed as %a too, so that runs can be compared bit for bit.
+//        bench_fft compare FILE_A FILE_B            -> largest differences of two dumps (below)
+// Films are printed as %a too, so that runs can be compared bit for bit. Environment of `solve`:
+// BENCH_SIDE_MARGIN (GridOptions::side_margin, default 2: square grids; 1.5 is the map's 1025 x 897),
+// BENCH_DUMP=FILE writes nx, ny and the pressure and film fields (doubles) of the result for `compare`.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +51,48 @@ std::unique_ptr<Deformation> fft_deformation(int n, double h, int threads) {
     return make_deformation(DeformationMethod::Fft, n, n, h, h);
 #endif
 }
+/// nx, ny (int32) then pressure_Pa and film_m (nx ny doubles each).
+void dump(const PointContactResult& r, const char* path) {
+    std::ofstream f(path, std::ios::binary);
+    const int n[2] = {r.nx, r.ny};
+    f.write(reinterpret_cast<const char*>(n), sizeof n);
+    f.write(reinterpret_cast<const char*>(r.pressure_Pa.data()), static_cast<std::streamsize>(8 * r.pressure_Pa.size()));
+    f.write(reinterpret_cast<const char*>(r.film_m.data()), static_cast<std::streamsize>(8 * r.film_m.size()));
+    if (!f) std::fprintf(stderr, "bench_fft: could not write %s\n", path);
+}
+bool load(const char* path, int n[2], std::vector<double>& P, std::vector<double>& H) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f.read(reinterpret_cast<char*>(n), 2 * sizeof(int))) return false;
+    P.resize(static_cast<std::size_t>(n[0]) * n[1]);
+    H.resize(P.size());
+    f.read(reinterpret_cast<char*>(P.data()), static_cast<std::streamsize>(8 * P.size()));
+    f.read(reinterpret_cast<char*>(H.data()), static_cast<std::streamsize>(8 * H.size()));
+    return static_cast<bool>(f);
+}
+/// max |a - b| / max |a| over a field, and the number of entries that differ at all.
+void field_difference(const char* name, const std::vector<double>& a, const std::vector<double>& b) {
+    double dmax = 0.0, amax = 0.0;
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        dmax = std::max(dmax, std::abs(a[k] - b[k]));
+        amax = std::max(amax, std::abs(a[k]));
+        differ += a[k] != b[k];
+    }
+    std::printf(" %s max_diff/max %.3e (%zu of %zu differ)", name, amax > 0 ? dmax / amax : dmax, differ, a.size());
+}
+int compare(const char* a, const char* b) {
+    int na[2], nb[2];
+    std::vector<double> Pa, Ha, Pb, Hb;
+    if (!load(a, na, Pa, Ha) || !load(b, nb, Pb, Hb) || na[0] != nb[0] || na[1] != nb[1]) {
+        std::printf("compare %s %s: unreadable or different grids\n", a, b);
+        return 1;
+    }
+    std::printf("compare %dx%d", na[0], na[1]);
+    field_difference("pressure", Pa, Pb);
+    field_difference("film", Ha, Hb);
+    std::printf("\n");
+    return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +101,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string mode = argv[1];
+    if (mode == "compare") return compare(argv[2], argv[3]);
     const int a = std::atoi(argv[2]), threads = std::atoi(argv[3]);
     if (mode == "deform") {
         const int n = a, repeats = argc > 4 ? std::atoi(argv[4]) : 10;
@@ -72,7 +119,7 @@ int main(int argc, char** argv) {
     }
     const PointContactInput in = input_from_moes(20.0, 10.0, 2.2e11, 0.01, 0.01, 0.04, 2e-8);
     GridOptions g;
-    g.side_margin = 2.0;
+    g.side_margin = std::getenv("BENCH_SIDE_MARGIN") ? std::atof(std::getenv("BENCH_SIDE_MARGIN")) : 2.0;
     g.levels = a;
     if (argc > 4 && std::atoi(argv[4]) > 0) g.coarse_intervals_x = std::atoi(argv[4]);
     SolverOptions o;
@@ -90,9 +137,11 @@ int main(int argc, char** argv) {
         return 1;
     }
     const double wall = now() - t0, cpu = cpu_seconds() - c0;
+    if (const char* path = std::getenv("BENCH_DUMP")) dump(r, path);
     std::printf("solve %dx%d threads %d wall %.3f s cpu %.3f s hc %.6f nm hmin %.6f nm cycles %d work %.2f "
-                "grid_change %.3e peak_rss_kB %ld hc_bits %a hmin_bits %a\n",
+                "grid_change %.3e peak_rss_kB %ld hc_bits %a hmin_bits %a fine_sweeps %d\n",
                 r.nx, r.ny, threads, wall, cpu, r.central_film_m * 1e9, r.minimum_film_m * 1e9, r.stats.cycles_on_finest,
-                r.stats.work_units, r.stats.grid_change_central, peak_rss_kb(), r.central_film_m, r.minimum_film_m);
+                r.stats.work_units, r.stats.grid_change_central, peak_rss_kb(), r.central_film_m, r.minimum_film_m,
+                r.stats.fine_sweeps);
     return 0;
 }

@@ -13,35 +13,13 @@
 #   (section 2; 7 adds 2049^2, ~10 min a solve at load 8). About 40 min at load 8 with the defaults.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+. "$here/bench_common.sh"
 base="${1:-f2aeaa1}"
-new_lib="$root/build/py/libtribodyn.a"
 old_dir="$root/build/fft-baseline"
-[ -f "$new_lib" ] || { echo "bench_fft: build the dev build first (build/py, README)" >&2; exit 1; }
-# The baseline: only the EHL and tribology sources the solver links (the whole library would take ~15 min of the
-# shared cores), with the Release flags of the dev build (-O3 -DNDEBUG -fPIC).
-flags="-std=c++17 -O3 -DNDEBUG -fPIC"
-eigen=$(pkg-config --cflags eigen3)
-if [ ! -f "$old_dir/libtribodyn.a" ]; then
-  mkdir -p "$old_dir/src" "$old_dir/obj"
-  git -C "$root" archive "$base" | tar -x -C "$old_dir/src"
-  for f in "$old_dir"/src/cpp/src/ehl/*.cpp "$old_dir"/src/cpp/src/tribology/*.cpp; do
-    o="$old_dir/obj/$(basename "$(dirname "$f")")_$(basename "$f" .cpp).o"
-    nice -n 5 g++ $flags -I "$old_dir/src/cpp/include" $eigen -c "$f" -o "$o" &
-    if [ "$(jobs -rp | wc -l)" -ge 2 ]; then wait -n; fi
-  done
-  wait
-  ar rcs "$old_dir/libtribodyn.a" "$old_dir"/obj/*.o
-fi
-g++ $flags -I "$old_dir/src/cpp/include" $eigen "$here/bench_fft.cpp" "$old_dir/libtribodyn.a" -ltomlplusplus \
-  -o "$old_dir/bench_fft"
-g++ $flags -DTRIBODYN_FFTW -I "$root/cpp/include" $eigen "$here/bench_fft.cpp" "$new_lib" -ltomlplusplus \
-  $(pkg-config --libs fftw3) -lfftw3_threads -pthread -o "$root/build/py/bench_fft"
+"$here/build_baseline.sh" "$base" "$old_dir"
 old="nice -n 5 $old_dir/bench_fft"
-new="nice -n 5 $root/build/py/bench_fft"
-echo "date: $(date -u +%FT%TZ)  commit: $(git -C "$root" rev-parse --short HEAD)  baseline: $base"
-echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(free -g | awk '/Mem:/{print $2}') GiB"
-echo "load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+new="nice -n 5 $new"
+header "$base"
 sections="${SECTIONS:-1 2 3 4 5}"
 want() { case " $sections " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 want 1 && echo "== 1. solves, radix-2 (old) and FFTW (new), one thread; best of the repeats"

@@ -58,7 +58,7 @@ GridOptions sized_by_minor_axis(const Scales& sc, GridOptions g) {
 }  // namespace
 
 std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, DeformationMethod method, int finest_only,
-                                const SurfaceProfile& profile, int fft_threads) {
+                                const SurfaceProfile& profile, int fft_threads, bool keep_viscosity) {
     const GridOptions g = sized_by_minor_axis(sc, options);
     auto fail = [](const std::string& what) { throw InputError("GridOptions." + what); };
     if (g.levels < 1 || g.levels > 9) fail("levels = " + std::to_string(g.levels) + ": expected 1..9");
@@ -98,6 +98,10 @@ std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, De
     if (std::abs(std::round(-x_min / h0) * h0 + x_min) > 1e-9 * h0)
         fail("inlet: the origin must fall on a coarse node (inlet must be a multiple of (inlet+outlet)/coarse_intervals_x)");
     std::vector<Level> levels(g.levels);
+    // One DC-FFT work array for all levels (they are applied one at a time), made once at the finest grid's size.
+    const auto workspace = std::make_shared<DcFftWorkspace>();
+    if (method == DeformationMethod::Fft)
+        FftDeformation::reserve(*workspace, (n0 << (g.levels - 1)) + 1, (m0 << (g.levels - 1)) + 1, fft_threads);
     for (int l = 0; l < g.levels; ++l) {
         if (finest_only && l != g.levels - 1) continue;
         Level& L = levels[l];
@@ -109,11 +113,10 @@ std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, De
         const std::size_t n = L.size();
         L.P.assign(n, 0.0);
         L.H.assign(n, 0.0);
-        L.W.assign(n, 0.0);
         L.f.assign(n, 0.0);
         L.eps.assign(n, 0.0);
         L.rho.assign(n, 1.0);
-        L.eta.assign(n, 1.0);
+        if (keep_viscosity) L.eta.assign(n, 1.0);
         L.Hgeo.resize(n);
         for (int j = 0; j < L.ny; ++j)
             for (int i = 0; i < L.nx; ++i) {
@@ -121,7 +124,7 @@ std::vector<Level> build_levels(const Scales& sc, const GridOptions& options, De
                 L.Hgeo[L.idx(i, j)] = sc.gxx * X * X + sc.gyy * Y * Y + sc.gxy * X * Y +
                                       profile.at(X * sc.length_m, Y * sc.length_m) / sc.film_scale_m();
             }
-        L.deform = make_deformation(method, L.nx, L.ny, L.h, L.h, fft_threads);
+        L.deform = make_deformation(method, L.nx, L.ny, L.h, L.h, fft_threads, workspace);
         L.K00 = L.deform->K(0, 0);
         L.K10 = L.deform->K(1, 0);
         L.K20 = L.deform->K(2, 0);

@@ -96,7 +96,7 @@ int relax_x_lines(Level& L, const Scales& sc, const Fluid& fluid, const SolverOp
             double ew, ee, es, en;
             face_coefficients(L, k, ew, ee, es, en);
             A[q] = (ew + ee + es + en) * ih2;
-            r[q] = L.f[k] - reynolds_operator(L, i, j, order);
+            r[q] = ehl::rhs(L, k) - reynolds_operator(L, i, j, order);
             double c0, c1, c2;
             wedge_weights(i, order, c0, c1, c2);
             const double b_gs = kap * ((c0 * L.rho[k] * L.K00 + c1 * L.rho[k - 1] * L.K10 +

@@ -17,29 +17,66 @@ void inject(const Level& F, Level& C, const std::vector<double>& src, std::vecto
         for (int I = 0; I < C.nx; ++I) dst[C.idx(I, J)] = src[F.idx(2 * I, 2 * J)];
 }
 
-void restrict_full_weighting(const Level& F, const Level& C, const std::vector<double>& r, std::vector<double>& dst) {
+namespace {
+/// Full weighting onto the interior coarse nodes; row(j) gives fine row j (rows 2J-1, 2J, 2J+1 valid together).
+template <class Rows>
+void restrict_rows(const Level& C, Rows&& row, std::vector<double>& dst) {
     dst.assign(C.size(), 0.0);
-    for (int J = 1; J < C.ny - 1; ++J)
+    for (int J = 1; J < C.ny - 1; ++J) {
+        const double* lo = row(2 * J - 1);
+        const double* mid = row(2 * J);
+        const double* hi = row(2 * J + 1);
         for (int I = 1; I < C.nx - 1; ++I) {
-            const std::size_t k = F.idx(2 * I, 2 * J);
-            const int n = F.nx;
-            dst[C.idx(I, J)] = (4.0 * r[k] + 2.0 * (r[k - 1] + r[k + 1] + r[k - n] + r[k + n]) + r[k - n - 1] +
-                                r[k - n + 1] + r[k + n - 1] + r[k + n + 1]) /
+            const int i = 2 * I;
+            dst[C.idx(I, J)] = (4.0 * mid[i] + 2.0 * (mid[i - 1] + mid[i + 1] + lo[i] + hi[i]) + lo[i - 1] + lo[i + 1] +
+                                hi[i - 1] + hi[i + 1]) /
                                16.0;
         }
+    }
 }
 
-void prolongate(const Level& C, const Level& F, const std::vector<double>& src, std::vector<double>& dst, bool add) {
-    if (!add) dst.assign(F.size(), 0.0);
+/// Calls at(k, v) for every fine node k with v the bilinear interpolation of the coarse field src there.
+template <class At>
+void for_each_prolongated(const Level& C, const Level& F, const std::vector<double>& src, At&& at) {
     for (int j = 0; j < F.ny; ++j) {
         const int J0 = j / 2, J1 = (j + 1) / 2;
         for (int i = 0; i < F.nx; ++i) {
             const int I0 = i / 2, I1 = (i + 1) / 2;
-            const double v =
-                0.25 * (src[C.idx(I0, J0)] + src[C.idx(I1, J0)] + src[C.idx(I0, J1)] + src[C.idx(I1, J1)]);
-            dst[F.idx(i, j)] += v;
+            at(F.idx(i, j), 0.25 * (src[C.idx(I0, J0)] + src[C.idx(I1, J0)] + src[C.idx(I0, J1)] + src[C.idx(I1, J1)]));
         }
     }
+}
+}  // namespace
+
+void restrict_full_weighting(const Level& F, const Level& C, const std::vector<double>& r, std::vector<double>& dst) {
+    restrict_rows(C, [&](int j) { return &r[F.idx(0, j)]; }, dst);
+}
+
+void restrict_residual(const Level& F, const Level& C, int wedge_order, std::vector<double>& dst) {
+    const std::size_t n = static_cast<std::size_t>(F.nx);
+    std::vector<double> rows(3 * n);
+    int held[3] = {-1, -1, -1};  // fine row in each slot (row j in slot j % 3)
+    restrict_rows(C, [&](int j) {
+        double* r = &rows[static_cast<std::size_t>(j % 3) * n];
+        if (held[j % 3] != j) {
+            residual_row(F, j, wedge_order, r);
+            held[j % 3] = j;
+        }
+        return static_cast<const double*>(r);
+    }, dst);
+}
+
+void prolongate(const Level& C, const Level& F, const std::vector<double>& src, std::vector<double>& dst, bool add) {
+    if (!add) dst.assign(F.size(), 0.0);
+    for_each_prolongated(C, F, src, [&](std::size_t k, double v) { dst[k] += v; });
+}
+
+void add_correction(const Level& C, Level& F, const std::vector<double>& correction) {
+    // v, not 0 + v as prolongate into a zeroed field gives: the same for every v (0 + v == v, and the sign of a zero
+    // does not matter where P > 0).
+    for_each_prolongated(C, F, correction, [&](std::size_t k, double v) {
+        if (F.P[k] > 0.0) F.P[k] = std::max(F.P[k] + v, 0.0);
+    });
 }
 
 double central_film(const Level& L) {
@@ -80,16 +117,22 @@ struct Context {
     const Fluid& fluid;
     SolverOptions opt;  ///< a copy: the relaxation factors are lowered when a cycle diverges
     MultigridStats& stats;
-    std::vector<double> r, rc, work;
+    std::vector<double> rc;  ///< the restricted residual, then the truncation estimate's work array (coarse size)
     int top = 0;  ///< finest grid of the current FMG stage
     double load_step = 0.1;  ///< H00 relaxation factor actually used (see load_step_for)
     double truncation = 0;   ///< estimated truncation error of the top grid, from its last visit of the coarser one
+    /// Per coarse level, its P before the coarser cycles (the correction is the change); kept between cycles so
+    /// that the arrays are allocated once (no churn of large blocks through malloc's heap).
+    std::vector<std::vector<double>> coarse_start = std::vector<std::vector<double>>(levels.size());
 };
 
 /// RMS of the FAS relative truncation error tau_h^H = f_H - I f_h over the coarse nodes with P > 0, divided by
 /// 2^2 - 1: the estimate of the fine grid's own truncation error for a second-order scheme.
 double truncation_estimate(const Level& F, const Level& C, std::vector<double>& work) {
-    restrict_full_weighting(F, C, F.f, work);
+    if (F.f.empty())
+        work.assign(C.size(), 0.0);
+    else
+        restrict_full_weighting(F, C, F.f, work);
     double s = 0.0;
     std::size_t n = 0;
     for (int J = 1; J < C.ny - 1; ++J)
@@ -161,11 +204,10 @@ void cycle(Context& c, int l) {
         count_sweep(c, F);
     }
     Level& C = c.levels[l - 1];
-    residual_field(F, of.wedge_order, c.r);
     inject(F, C, F.P, C.P);
     C.H00 = F.H00;
     update_film_and_coefficients(C, c.sc, c.fluid);
-    restrict_full_weighting(F, C, c.r, c.rc);
+    restrict_residual(F, C, of.wedge_order, c.rc);
     std::fill(C.f.begin(), C.f.end(), 0.0);
     for (int J = 1; J < C.ny - 1; ++J)
         for (int I = 1; I < C.nx - 1; ++I) {
@@ -173,8 +215,9 @@ void cycle(Context& c, int l) {
             C.f[k] = reynolds_operator(C, I, J, oc.wedge_order) + c.rc[k];
         }
     C.load_rhs = load_integral(C) + (F.load_rhs - load_integral(F));
-    if (l == c.top) c.truncation = truncation_estimate(F, C, c.work);
-    std::vector<double> Pc0 = C.P;
+    if (l == c.top) c.truncation = truncation_estimate(F, C, c.rc);  // rc is free again (in C.f now)
+    std::vector<double>& Pc0 = c.coarse_start[static_cast<std::size_t>(l - 1)];
+    Pc0 = C.P;
     const double H00c = C.H00;
     // Optionally the top grid visits the coarser grids once (V at the top, W below): about half the
     // coarse-grid work, but slower convergence per cycle (the per-cycle-change stop then comes early).
@@ -184,9 +227,7 @@ void cycle(Context& c, int l) {
     // The coarse-grid correction is added only where the fine grid is pressurised: interpolated into the
     // cavitated region next to the contact edge it made the cycles oscillate (M = 100, L = 10: period-2
     // residual on 257^2 and 513^2, issue 11); the relaxation moves the edge.
-    prolongate(C, F, Pc0, c.work, false);
-    for (std::size_t k = 0; k < F.size(); ++k)
-        if (F.P[k] > 0.0) F.P[k] = std::max(F.P[k] + c.work[k], 0.0);
+    add_correction(C, F, Pc0);
     for (int j = 0; j < F.ny; ++j) F.P[F.idx(0, j)] = F.P[F.idx(F.nx - 1, j)] = 0.0;
     for (int i = 0; i < F.nx; ++i) F.P[F.idx(i, 0)] = F.P[F.idx(i, F.ny - 1)] = 0.0;
     F.H00 += C.H00 - H00c;
@@ -257,8 +298,9 @@ void converge_level(Context& c, int l, const DiscretisationReference& ref) {
     const bool warm = ref.relative_central >= 0.0;
     std::vector<double> best_P;
     double best_H00 = F.H00;
+    std::vector<double> P_save;  // allocated once, refilled each cycle
     for (int k = 1; k <= max_cycles && !done; ++k) {
-        const std::vector<double> P_save = F.P;
+        P_save = F.P;
         const double H00_save = F.H00;
         bool bad = false;
         ConvergenceRecord r;
@@ -340,7 +382,7 @@ void converge_level(Context& c, int l, const DiscretisationReference& ref) {
 
 MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt) {
     MultigridStats stats;
-    Context c{levels, sc, fluid, opt, stats, {}, {}, {}};
+    Context c{levels, sc, fluid, opt, stats, {}};
     const int nl = static_cast<int>(levels.size());
     Level& L0 = levels[0];
     L0.load_rhs = sc.load;
@@ -358,6 +400,13 @@ MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Flu
     }
     // An unsettled coarsest grid only gives a poorer FMG start: the finest grid's stop decides (and throws).
     (void)settled;
+    // The finest grid's right-hand side is zero and never a coarse grid's FAS one: not stored during the pass
+    // (Level::f empty), given back as zeros after it (a transient solve writes it).
+    struct ZeroRhsBack {  // also when the pass throws (a transient solve keeps its levels)
+        Level& F;
+        ~ZeroRhsBack() { F.f.assign(F.size(), 0.0); }
+    } zero_rhs_back{levels.back()};
+    if (nl > 1) std::vector<double>().swap(levels.back().f);
     for (int l = 1; l < nl; ++l) {
         Level& F = levels[l];
         Level& C = levels[l - 1];
@@ -369,13 +418,15 @@ MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Flu
         update_film_and_coefficients(F, sc, fluid);
         converge_level(c, l, DiscretisationReference{central_film(C), minimum_film(C)});
     }
+    c.rc = {};  // freed before the finest f is given back
+    c.coarse_start = {};
     return stats;
 }
 
 MultigridStats solve_finest(std::vector<Level>& levels, const Scales& sc, const Fluid& fluid, const SolverOptions& opt,
                             double grid_change_central, double grid_change_minimum) {
     MultigridStats stats;
-    Context c{levels, sc, fluid, opt, stats, {}, {}, {}};
+    Context c{levels, sc, fluid, opt, stats, {}};
     Level& F = levels.back();
     F.load_rhs = sc.load;
     std::fill(F.f.begin(), F.f.end(), 0.0);
@@ -398,7 +449,7 @@ void cycle_finest(std::vector<Level>& levels, const Scales& sc, const Fluid& flu
     Level& F = levels[l];
     int backoffs = 0;
     for (int k = 0; k < cycles; ++k) {
-        Context c{levels, sc, fluid, opt, stats, {}, {}, {}, l};
+        Context c{levels, sc, fluid, opt, stats, {}, l};
         // The outer (thermal / rheology / mixed) iterations run 3 cycles each and need the load to follow
         // quickly: they keep the unscaled factor (validated range M <= 200).
         c.load_step = opt.load_relaxation;

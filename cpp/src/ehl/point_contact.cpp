@@ -60,13 +60,14 @@ void fill_isothermal_result(const Level& F, const PointContactInput& in, const S
     res.minimum_film_m = INFINITY;
     const double du = in.speed_2_m_s - in.speed_1_m_s;
     const double dA = F.h * F.h * l * l;
+    const IsothermalRheology rh(in.fluid);  // eta at P as update_coefficients makes it, where F.eta is not kept
     for (std::size_t k = 0; k < F.size(); ++k) {
         res.pressure_Pa[k] = F.P[k] * ph;
         res.film_m[k] = F.H[k] * hs;
         res.minimum_film_m = std::min(res.minimum_film_m, res.film_m[k]);
         res.max_pressure_Pa = std::max(res.max_pressure_Pa, res.pressure_Pa[k]);
         if (F.P[k] > 0 && res.film_m[k] > 0) {
-            const double eta = in.fluid.viscosity_Pa_s * F.eta[k];
+            const double eta = in.fluid.viscosity_Pa_s * (F.eta.empty() ? rh.viscosity_ratio(ph * F.P[k]) : F.eta[k]);
             const double tau = eyring_shear_stress(eta, std::abs(du) / res.film_m[k], in.fluid.eyring_stress_Pa);
             res.friction_force_N += tau * dA;
             res.heat_generated_W += tau * std::abs(du) * dA;
@@ -161,10 +162,12 @@ PointContactResult solve_point_contact(const PointContactInput& in, const GridOp
     Scales sc = make_scales(in);
     SolverOptions opt = resolve_relaxation(options, sc);
     if (!opt.elastic) sc.kappa = 0.0;
-    std::vector<Level> levels = build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile, opt.threads);
+    OuterCoupling outer(in, opt);
+    // Only the thermal / non-Newtonian coupling reads eta per level (not kept otherwise: memory, issue 13).
+    std::vector<Level> levels =
+        build_levels(sc, grid, opt.deformation, opt.multigrid ? 0 : 1, in.profile, opt.threads, outer.active());
     PointContactResult res;
     Level* fine = &levels.back();
-    OuterCoupling outer(in, opt);
     // The caller's cycle hook gets the fraction done (and the outer iteration) filled in.
     ProgressEstimate progress(opt.max_cycles_per_level, outer.active());
     int outer_iteration = 0;

@@ -36,17 +36,19 @@ void update_coefficients(Level& L, const Scales& sc, const Fluid& fluid) {
     const double ph = sc.hertz_pressure_Pa;
     const double inv_lambda = 1.0 / sc.lambda;
     const IsothermalRheology rh(fluid);
+    const bool store_eta = !L.eta.empty();  // empty: not kept (isothermal solves, Level::eta)
     for (std::size_t k = 0; k < L.size(); ++k) {
         const double p = ph * L.P[k];
+        double eta = 1.0;
         if (p > 0.0) {
             L.rho[k] = rh.density_ratio(p);
-            L.eta[k] = rh.viscosity_ratio(p);
+            eta = rh.viscosity_ratio(p);
         } else {
             L.rho[k] = 1.0;
-            L.eta[k] = 1.0;
         }
+        if (store_eta) L.eta[k] = eta;
         const double Hc = std::max(L.H[k], 0.0);
-        L.eps[k] = L.rho[k] * Hc * Hc * Hc / L.eta[k] * inv_lambda;
+        L.eps[k] = L.rho[k] * Hc * Hc * Hc / eta * inv_lambda;
     }
     if (!L.eps_factor.empty())
         for (std::size_t k = 0; k < L.size(); ++k) {
@@ -56,15 +58,16 @@ void update_coefficients(Level& L, const Scales& sc, const Fluid& fluid) {
 }
 
 void update_film_and_coefficients(Level& L, const Scales& sc, const Fluid& fluid) {
+    // W = K P is computed into H, then H = H00 + Hgeo + kappa W in place (no field for W).
     if (L.Pa.empty()) {
-        L.deform->apply(L.P, L.W);
+        L.deform->apply(L.P, L.H);
     } else {  // the solids deform under fluid and asperity pressure together
         thread_local std::vector<double> total;
         total.resize(L.size());
         for (std::size_t k = 0; k < L.size(); ++k) total[k] = L.P[k] + L.Pa[k];
-        L.deform->apply(total, L.W);
+        L.deform->apply(total, L.H);
     }
-    for (std::size_t k = 0; k < L.size(); ++k) L.H[k] = L.H00 + L.Hgeo[k] + sc.kappa * L.W[k];
+    for (std::size_t k = 0; k < L.size(); ++k) L.H[k] = L.H00 + L.Hgeo[k] + sc.kappa * L.H[k];
     update_coefficients(L, sc, fluid);
 }
 
@@ -73,14 +76,14 @@ double reynolds_operator(const Level& L, int i, int j, int wedge_order) {
     return poiseuille_sum(L, i, j, A) - wedge(L, i, j, wedge_order);
 }
 
-void residual_field(const Level& L, int wedge_order, std::vector<double>& r) {
-    r.assign(L.size(), 0.0);
-    for (int j = 1; j < L.ny - 1; ++j)
-        for (int i = 1; i < L.nx - 1; ++i) {
-            const std::size_t k = L.idx(i, j);
-            if (L.P[k] <= 0.0) continue;
-            r[k] = L.f[k] - reynolds_operator(L, i, j, wedge_order);
-        }
+void residual_row(const Level& L, int j, int wedge_order, double* r) {
+    std::fill(r, r + L.nx, 0.0);
+    if (j <= 0 || j >= L.ny - 1) return;
+    for (int i = 1; i < L.nx - 1; ++i) {
+        const std::size_t k = L.idx(i, j);
+        if (L.P[k] <= 0.0) continue;
+        r[i] = rhs(L, k) - reynolds_operator(L, i, j, wedge_order);
+    }
 }
 
 double residual_norm(const Level& L, int wedge_order, double kappa) {
@@ -90,7 +93,7 @@ double residual_norm(const Level& L, int wedge_order, double kappa) {
         for (int i = 1; i < L.nx - 1; ++i) {
             const std::size_t k = L.idx(i, j);
             double A;
-            const double r = L.f[k] - (poiseuille_sum(L, i, j, A) - wedge(L, i, j, wedge_order));
+            const double r = rhs(L, k) - (poiseuille_sum(L, i, j, A) - wedge(L, i, j, wedge_order));
             // Natural residual of the complementarity problem P >= 0: the residual of the projected Newton
             // step, D (P - max(0, P + r / D)) with D the Gauss-Seidel diagonal magnitude. It is r where the
             // step keeps P > 0, D P where it would cross zero, 0 at cavitated nodes the step keeps at zero.
@@ -110,9 +113,35 @@ int relax(Level& L, const Scales& sc, const Fluid& fluid, const SolverOptions& o
     if (opt.relaxation == RelaxationScheme::XLine) return relax_x_lines(L, sc, fluid, opt);
     const int nx = L.nx, ny = L.ny, order = opt.wedge_order;
     const double kap = sc.kappa, ih = 1.0 / L.h;
-    std::vector<double> dj(L.size(), 0.0);  // distributive Jacobi changes
-    std::vector<char> is_jac(L.size(), 0);
+    // Distributive Jacobi changes of three rows (row r in slot r % 3): a row's new P needs the changes of its
+    // own and its two neighbour rows, so it is made once the next row is relaxed. The same P as when all changes
+    // were stored and applied after the sweep (the relaxation of row j reads P of rows j-1..j+1 only, and the
+    // pending rows are j-1 and j), without two fields of the grid's size per sweep.
+    const std::size_t snx = static_cast<std::size_t>(nx);
+    std::vector<double> dj(3 * snx, 0.0);
+    std::vector<char> is_jac(3 * snx, 0);
+    int row_jac[3] = {0, 0, 0};
     int n_jac = 0;
+    auto slot = [](int row) { return row % 3; };
+    auto clear_row = [&](int row) {
+        const int s = slot(row);
+        if (row_jac[s] == 0) return;
+        std::fill_n(dj.begin() + static_cast<std::ptrdiff_t>(s * snx), snx, 0.0);
+        std::fill_n(is_jac.begin() + static_cast<std::ptrdiff_t>(s * snx), snx, 0);
+        row_jac[s] = 0;
+    };
+    auto apply_row = [&](int m) {  // in place: each new P reads only its own old value and the changes
+        if (row_jac[slot(m - 1)] + row_jac[slot(m)] + row_jac[slot(m + 1)] == 0) return;
+        const double* dn = &dj[slot(m - 1) * snx];
+        const double* mid = &dj[slot(m) * snx];
+        const double* up = &dj[slot(m + 1) * snx];
+        const char* jm = &is_jac[slot(m) * snx];
+        for (int i = 1; i < nx - 1; ++i) {
+            const std::size_t k = L.idx(i, m);
+            const double spread = 0.25 * (mid[i - 1] + mid[i + 1] + dn[i] + up[i]);
+            if (jm[i] || spread != 0.0) L.P[k] = std::max(0.0, L.P[k] + mid[i] - spread);
+        }
+    };
     // Local film update after a Gauss-Seidel change (exact within the stencil; H is recomputed
     // globally at the end of the sweep).
     auto local_film = [&](int i, int j, double d) {
@@ -126,12 +155,15 @@ int relax(Level& L, const Scales& sc, const Fluid& fluid, const SolverOptions& o
             }
         }
     };
-    for (int j = 1; j < ny - 1; ++j)
+    for (int j = 1; j < ny - 1; ++j) {
+        clear_row(j);
+        double* djr = &dj[slot(j) * snx];
+        char* jr = &is_jac[slot(j) * snx];
         for (int i = 1; i < nx - 1; ++i) {
             const std::size_t k = L.idx(i, j);
             double A;
             const double pois = poiseuille_sum(L, i, j, A);
-            const double r = L.f[k] - (pois - wedge(L, i, j, order));
+            const double r = rhs(L, k) - (pois - wedge(L, i, j, order));
             double c0, c1, c2;
             wedge_weights(i, order, c0, c1, c2);
             const double rho0 = L.rho[k], rho1 = L.rho[k - 1], rho2 = c2 != 0.0 ? L.rho[k - 2] : 0.0;
@@ -150,18 +182,17 @@ int relax(Level& L, const Scales& sc, const Fluid& fluid, const SolverOptions& o
                            sq * rho0 * (L.K00 - L.K10));
                 double d = opt.omega_jacobi * r / (-(1.25 * A + b_j));
                 if (L.P[k] + d < 0.0) d = -L.P[k];
-                dj[k] = d;
-                is_jac[k] = 1;
+                djr[i] = d;
+                jr[i] = 1;
+                ++row_jac[slot(j)];
                 ++n_jac;
             }
         }
-    if (n_jac) {  // in place: each new P reads only its own old value and the changes dj
-        for (int j = 1; j < ny - 1; ++j)
-            for (int i = 1; i < nx - 1; ++i) {
-                const std::size_t k = L.idx(i, j);
-                const double spread = 0.25 * (dj[k - 1] + dj[k + 1] + dj[k - nx] + dj[k + nx]);
-                if (is_jac[k] || spread != 0.0) L.P[k] = std::max(0.0, L.P[k] + dj[k] - spread);
-            }
+        if (j >= 2) apply_row(j - 1);
+    }
+    if (ny >= 3) {
+        clear_row(ny - 1);  // the boundary row: no changes
+        apply_row(ny - 2);
     }
     update_film_and_coefficients(L, sc, fluid);
     return n_jac;

@@ -15,7 +15,14 @@ struct Level {
     int nx = 0, ny = 0;
     double h = 0;            ///< spacing (same in x and y)
     double x0 = 0, y0 = 0;   ///< coordinates of node (0, 0)
-    std::vector<double> P, H, Hgeo, W, f, eps, rho, eta;
+    std::vector<double> P, H, Hgeo, eps, rho;  ///< (the deformation K * P is made in H: no field of its own)
+    /// Right-hand side of the Reynolds equation (FAS on coarse grids, the old film term of a transient step); empty
+    /// means zero (the finest grid during solve_fmg: one field less, issue 13). Read it with rhs().
+    std::vector<double> f;
+    /// eta / eta0 of the isothermal rheology at P (kept for the thermal / non-Newtonian coupling; a solve without
+    /// one leaves it empty, build_levels keep_viscosity, and update_coefficients then does not store it: one field
+    /// less, issue 13).
+    std::vector<double> eta;
     std::vector<double> eps_factor, rho_factor;  ///< thermal / non-Newtonian corrections (empty: none)
     /// eps_factor is exp(slope (P - factor_P)) times the stored value (factor_pressure_term; empty: 1):
     /// the factor linearized in the pressure about the P it was computed at (Ree-Eyring, thermal.cpp).
@@ -36,6 +43,9 @@ struct Level {
     std::size_t size() const { return static_cast<std::size_t>(nx) * ny; }
 };
 
+/// Level::f at node k (0 where f is empty).
+inline double rhs(const Level& L, std::size_t k) { return L.f.empty() ? 0.0 : L.f[k]; }
+
 /// Pressure term of the Poiseuille factor at node k: exp(slope (P - factor_P)), its argument clipped to
 /// [-3, 3] (the linearization is only held within the outer iteration); 1 without a slope.
 inline double factor_pressure_term(const Level& L, std::size_t k) {
@@ -49,8 +59,9 @@ inline double factor_pressure_term(const Level& L, std::size_t k) {
 /// across the minor semi-axis than GridOptions::min_coarse/fine_intervals_minor_axis ask) or too large.
 /// `profile` (may be empty) is added to the geometry of every grid; fft_threads: FFTW threads of the DC-FFT
 /// (SolverOptions::threads). Level l has coarse_intervals_x 2^l + 1 nodes in x (any coarse_intervals_x >= 4).
+/// keep_viscosity false: Level::eta is left empty (solves without a thermal / non-Newtonian coupling).
 std::vector<Level> build_levels(const Scales& sc, const GridOptions& grid, DeformationMethod method, int finest_only = 0,
-                                const SurfaceProfile& profile = {}, int fft_threads = 1);
+                                const SurfaceProfile& profile = {}, int fft_threads = 1, bool keep_viscosity = true);
 
 /// Ends of the finest grid in x and y (dimensionless) for the given options.
 void domain_extent(const Scales& sc, const GridOptions& grid, double& x_min, double& x_max, double& y_half);

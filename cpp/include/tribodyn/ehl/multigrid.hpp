@@ -49,6 +49,13 @@ void restrict_full_weighting(const Level& fine, const Level& coarse, const std::
 /// Bilinear interpolation of a coarse field to the fine grid (adds into dst when `add`).
 void prolongate(const Level& coarse, const Level& fine, const std::vector<double>& src, std::vector<double>& dst,
                 bool add);
+/// Full weighting of the fine grid's Reynolds residual (reynolds.hpp residual_row) onto the coarse grid, made three
+/// fine rows at a time (no residual field of the fine grid's size); the same values as restrict_full_weighting of
+/// the whole residual field.
+void restrict_residual(const Level& fine, const Level& coarse, int wedge_order, std::vector<double>& dst);
+/// The FAS coarse-grid correction: fine.P += the bilinear interpolation of `correction` where fine.P > 0, clipped
+/// at 0 (the same values as prolongate into a field, then added; no field of the fine grid's size).
+void add_correction(const Level& coarse, Level& fine, const std::vector<double>& correction);
 
 /// Dimensionless central film (at the node X = 0, Y = 0).
 double central_film(const Level& L);

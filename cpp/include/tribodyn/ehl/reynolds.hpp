@@ -38,8 +38,8 @@ void update_coefficients(Level& L, const Scales& sc, const Fluid& fluid);
 /// Discrete operator value L(P)_ij (Poiseuille minus wedge) at an interior node.
 double reynolds_operator(const Level& L, int i, int j, int wedge_order);
 
-/// Residual field r = f - L(P) (zero on the boundary and where P = 0 with L(P) <= f: cavitated).
-void residual_field(const Level& L, int wedge_order, std::vector<double>& r);
+/// Row j of the residual field r = f - L(P) into r[0 .. nx) (zero on the boundary and where P <= 0: cavitated).
+void residual_row(const Level& L, int j, int wedge_order, double* r);
 
 /// RMS natural residual of the cavitation complementarity problem over the interior nodes that are
 /// pressurised or would be by a Gauss-Seidel step: r where that step keeps P > 0, the scaled P where it would
