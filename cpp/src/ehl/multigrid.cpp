@@ -117,13 +117,11 @@ struct Context {
     const Fluid& fluid;
     SolverOptions opt;  ///< a copy: the relaxation factors are lowered when a cycle diverges
     MultigridStats& stats;
-    std::vector<double> rc;  ///< the restricted residual, then the truncation estimate's work array (coarse size)
+    /// Coarse-size scratch: the restricted residual, the truncation estimate's work array, then the correction.
+    std::vector<double> rc;
     int top = 0;  ///< finest grid of the current FMG stage
     double load_step = 0.1;  ///< H00 relaxation factor actually used (see load_step_for)
     double truncation = 0;   ///< estimated truncation error of the top grid, from its last visit of the coarser one
-    /// Per coarse level, its P before the coarser cycles (the correction is the change); kept between cycles so
-    /// that the arrays are allocated once (no churn of large blocks through malloc's heap).
-    std::vector<std::vector<double>> coarse_start = std::vector<std::vector<double>>(levels.size());
 };
 
 /// RMS of the FAS relative truncation error tau_h^H = f_H - I f_h over the coarse nodes with P > 0, divided by
@@ -216,18 +214,21 @@ void cycle(Context& c, int l) {
         }
     C.load_rhs = load_integral(C) + (F.load_rhs - load_integral(F));
     if (l == c.top) c.truncation = truncation_estimate(F, C, c.rc);  // rc is free again (in C.f now)
-    std::vector<double>& Pc0 = c.coarse_start[static_cast<std::size_t>(l - 1)];
-    Pc0 = C.P;
     const double H00c = C.H00;
     // Optionally the top grid visits the coarser grids once (V at the top, W below): about half the
     // coarse-grid work, but slower convergence per cycle (the per-cycle-change stop then comes early).
     const int gamma = (l == c.top && c.opt.top_single_visit) ? 1 : c.opt.cycle_index;
     for (int g = 0; g < gamma; ++g) cycle(c, l - 1);
-    for (std::size_t k = 0; k < C.size(); ++k) Pc0[k] = C.P[k] - Pc0[k];
+    // The correction: the change of C.P, whose start was injected from F.P (which the coarser cycles leave alone),
+    // so the start is read back from F (no copy of C.P kept).
+    std::vector<double>& correction = c.rc;
+    correction.resize(C.size());
+    for (int J = 0; J < C.ny; ++J)
+        for (int I = 0; I < C.nx; ++I) correction[C.idx(I, J)] = C.P[C.idx(I, J)] - F.P[F.idx(2 * I, 2 * J)];
     // The coarse-grid correction is added only where the fine grid is pressurised: interpolated into the
     // cavitated region next to the contact edge it made the cycles oscillate (M = 100, L = 10: period-2
     // residual on 257^2 and 513^2, issue 11); the relaxation moves the edge.
-    add_correction(C, F, Pc0);
+    add_correction(C, F, correction);
     for (int j = 0; j < F.ny; ++j) F.P[F.idx(0, j)] = F.P[F.idx(F.nx - 1, j)] = 0.0;
     for (int i = 0; i < F.nx; ++i) F.P[F.idx(i, 0)] = F.P[F.idx(i, F.ny - 1)] = 0.0;
     F.H00 += C.H00 - H00c;
@@ -419,7 +420,6 @@ MultigridStats solve_fmg(std::vector<Level>& levels, const Scales& sc, const Flu
         converge_level(c, l, DiscretisationReference{central_film(C), minimum_film(C)});
     }
     c.rc = {};  // freed before the finest f is given back
-    c.coarse_start = {};
     return stats;
 }
 
