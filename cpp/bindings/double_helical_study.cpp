@@ -9,6 +9,7 @@
 #include "tribodyn/errors.hpp"
 #include "tribodyn/studies/double_helical_point.hpp"
 #include "tribodyn/studies/double_helical_results.hpp"
+#include "tribodyn/studies/double_helical_wear_gap.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -98,6 +99,36 @@ void expose_double_helical_study(py::module_& m) {
             studies::set_path_deviation(model, mesh_type_from_name(type), x, e);
         },
         "model"_a, "mesh_type"_a, "x_m"_a, "e_m"_a, "Profile deviation e(x) [m] on every half-mesh of the type.");
+    m.def(
+        "double_helical_path_per_flank_arc",
+        [](const DoubleHelicalPlanetaryModel& model, const std::string& type, double x) {
+            const auto k = studies::path_per_flank_arc(model, mesh_type_from_name(type), x);
+            return py::make_tuple(k[0], k[1]);
+        },
+        "model"_a, "mesh_type"_a, "x_m"_a,
+        "(k_1, k_2): path length per flank arc length v / u_f of the two flanks at path position x [m] "
+        "(studies/double_helical_wear_gap.hpp).");
+    m.def(
+        "double_helical_wear_gap_profiles",
+        [](const DoubleHelicalPlanetaryModel& model, const std::string& type, const Vec& x, const Vec& d1, const Vec& d2,
+           int nodes) {
+            const auto p = studies::wear_gap_profiles(model, mesh_type_from_name(type), {x, d1, d2}, nodes);
+            py::list out;
+            for (const auto& g : p)
+                out.append(g.empty() ? py::object(py::none()) : py::object(py::make_tuple(array(g.s_m), array(g.gap_m))));
+            return out;
+        },
+        "model"_a, "mesh_type"_a, "x_m"_a, "depth_1_m"_a, "depth_2_m"_a, "nodes"_a = 4097,
+        "The worn flanks' gap change along the Rx axis at each position x [m] from the depths [m] of flank 1 (gear 1) "
+        "and flank 2 (gear 2) there: a list of (s_m, gap_m) arrays, None where the gap is zero "
+        "(studies/double_helical_wear_gap.hpp; the gap_profiles of evaluate_contact_path).");
+    m.def(
+        "double_helical_wear_gap_curvature",
+        [](const DoubleHelicalPlanetaryModel& model, const std::string& type, const Vec& x, const Vec& d1, const Vec& d2) {
+            return array(studies::wear_gap_curvature(model, mesh_type_from_name(type), {x, d1, d2}));
+        },
+        "model"_a, "mesh_type"_a, "x_m"_a, "depth_1_m"_a, "depth_2_m"_a,
+        "Curvature [1/m] of the same gap at each position (the wear_curvature_per_m of double_helical_path_conditions).");
     m.def(
         "double_helical_dynamics",
         [](const DoubleHelicalPlanetaryModel& model, const DoubleHelicalCase& c, int samples_per_cycle) {

@@ -45,18 +45,20 @@ def numerical_point_contact(case_path: str) -> NumericalPointContact:
 
 def evaluate_path(model: ContactModel, *, load_N, radius_x_m, radius_y_m=np.inf, entrainment_speed_m_s,
                   sliding_speed_m_s=0.0, entrainment_angle_rad=0.0, face_width_m=0.0, threads: int = 0,
-                  coords: dict | None = None) -> xr.Dataset:
+                  coords: dict | None = None, gap_profiles=None) -> xr.Dataset:
     """Evaluate ``model`` at every position (1-D arrays of one length; scalars are broadcast).
 
     Speeds in m/s: ``entrainment_speed_m_s`` is u_m = (u1 + u2)/2, ``sliding_speed_m_s`` is u1 - u2 (signed).
-    ``coords`` may add coordinates along ``position`` (e.g. ``{"roll_angle_rad": angles}``). Raises
+    ``coords`` may add coordinates along ``position`` (e.g. ``{"roll_angle_rad": angles}``). ``gap_profiles``
+    (NumericalPointContact only): per position None or an ``(s_m, gap_m)`` pair, a gap change [m] along the Rx
+    axis at s [m] from the Hertz centre in the entrainment's sense (e.g. a worn tooth profile). Raises
     ``tribodyn.InputError`` / ``tribodyn.SolverError`` naming the failing position.
     """
     inputs = {"load_N": load_N, "radius_x_m": radius_x_m, "radius_y_m": radius_y_m,
               "entrainment_speed_m_s": entrainment_speed_m_s, "sliding_speed_m_s": sliding_speed_m_s,
               "entrainment_angle_rad": entrainment_angle_rad, "face_width_m": face_width_m}
     arrays = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in inputs.items()}
-    out = _core.evaluate_contact_path(model, threads=threads, **arrays)
+    out = _core.evaluate_contact_path(model, threads=threads, gap_profiles=gap_profiles, **arrays)
     n = len(next(iter(out.values())))
     data = {k: ("position", v, {"units": _UNITS[k][0], "long_name": _UNITS[k][1]}) for k, v in out.items()}
     for k, v in arrays.items():

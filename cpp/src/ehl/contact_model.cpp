@@ -5,19 +5,80 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tribodyn/ehl/grid.hpp"
 #include "tribodyn/errors.hpp"
 
 namespace tribodyn::ehl {
+
+void AxisGapProfile::validate() const {
+    require(s_m.size() >= 2 && gap_m.size() == s_m.size(),
+            "AxisGapProfile: expected s_m (>= 2 nodes) and gap_m of the same length, got " + std::to_string(s_m.size()) +
+                " and " + std::to_string(gap_m.size()));
+    for (std::size_t i = 0; i < s_m.size(); ++i) {
+        require(std::isfinite(s_m[i]) && std::isfinite(gap_m[i]), "AxisGapProfile.s_m / gap_m: expected finite values [m]");
+        require(i == 0 || s_m[i] > s_m[i - 1], "AxisGapProfile.s_m: expected increasing values [m]");
+    }
+}
+
+double AxisGapProfile::at(double s) const {
+    if (s <= s_m.front()) return gap_m.front();
+    if (s >= s_m.back()) return gap_m.back();
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(s_m.begin(), s_m.end(), s) - s_m.begin());
+    const double t = (s - s_m[i - 1]) / (s_m[i] - s_m[i - 1]);
+    return (1 - t) * gap_m[i - 1] + t * gap_m[i];
+}
+
+namespace {
+/// The ridge gap(x cos(theta) - y sin(theta)) on a rectangle covering the solver's domain of `in` and one Hertz
+/// half-width (and one coarse spacing in y) beyond (zero outside the SurfaceProfile's rectangle does not reach the grids).
+SurfaceProfile ridge_profile(const PointContactInput& in, const GridOptions& grid, const AxisGapProfile& gap) {
+    const Scales sc = make_scales(in);
+    double x_min, x_max, y_half;
+    domain_extent(sc, grid, x_min, x_max, y_half);
+    const double l = sc.length_m;
+    // the grids cover [x_min, x_max] and y up to y_half + one coarse spacing (<= (x_max - x_min) / coarse_intervals_x)
+    const double y_margin = 1 + (x_max - x_min) / std::max(grid.coarse_intervals_x, 1);
+    const double x0 = (x_min - 1) * l, x1 = (x_max + 1) * l, y1 = (y_half + y_margin) * l;
+    const double step = std::max(l / 32, std::max(x1 - x0, 2 * y1) / 2048);
+    const auto nodes = [step](double a, double b) {
+        const std::size_t n = static_cast<std::size_t>(std::ceil((b - a) / step)) + 1;
+        std::vector<double> v(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
+        return v;
+    };
+    SurfaceProfile p;
+    p.x_m = nodes(x0, x1);
+    p.y_m = nodes(-y1, y1);
+    const double c = std::cos(in.entrainment_angle_rad), s = std::sin(in.entrainment_angle_rad);
+    p.gap_m.reserve(p.x_m.size() * p.y_m.size());
+    for (double y : p.y_m)
+        for (double x : p.x_m) p.gap_m.push_back(gap.at(x * c - y * s));
+    return p;
+}
+}  // namespace
+
+namespace {
+void validate_warm_start(const WarmStartOptions& w) {
+    require(w.max_load_change > 0 && w.max_radius_change > 0 && w.max_speed_change > 0 && w.max_sliding_change > 0 &&
+                w.max_angle_change_rad > 0,
+            "WarmStartOptions.max_*_change: expected limits > 0");
+    require(w.capacity >= 1, "WarmStartOptions.capacity: expected >= 1");
+}
+}  // namespace
 
 NumericalPointContact::NumericalPointContact(PointContactInput base, GridOptions grid, SolverOptions options,
                                              WarmStartOptions warm_start)
     : base_(std::move(base)), grid_(grid), options_(options), warm_(warm_start) {
     validate(base_.fluid);
     require(base_.reduced_modulus_Pa > 0, "PointContactInput.reduced_modulus_Pa: expected E' > 0 [Pa]");
-    require(warm_.max_load_change > 0 && warm_.max_radius_change > 0 && warm_.max_speed_change > 0 &&
-                warm_.max_sliding_change > 0 && warm_.max_angle_change_rad > 0,
-            "WarmStartOptions.max_*_change: expected limits > 0");
-    require(warm_.capacity >= 1, "WarmStartOptions.capacity: expected >= 1");
+    validate_warm_start(warm_);
+}
+
+void NumericalPointContact::set_warm_start_options(const WarmStartOptions& options) {
+    validate_warm_start(options);
+    std::lock_guard<std::mutex> lock(mutex_);
+    warm_ = options;
+    if (!warm_.enabled) entries_.clear();
 }
 
 NumericalPointContact::NumericalPointContact(const NumericalPointContact& o)
@@ -28,7 +89,7 @@ NumericalPointContact::NumericalPointContact(const NumericalPointContact& o)
     stats_ = o.stats_;
 }
 
-PointContactInput NumericalPointContact::input_for(const tribology::ContactConditions& c) const {
+PointContactInput NumericalPointContact::input_for(const tribology::ContactConditions& c, const AxisGapProfile& gap) const {
     require(std::isfinite(c.radius_y_m), "ContactConditions.radius_y_m: the numerical EHL solver is a point-contact "
                                          "model and needs a finite Ry [m]");
     require(c.entrainment_speed_m_s > 0 && std::isfinite(c.entrainment_speed_m_s),
@@ -41,6 +102,12 @@ PointContactInput NumericalPointContact::input_for(const tribology::ContactCondi
     in.entrainment_angle_rad = c.entrainment_angle_rad;
     in.speed_1_m_s = c.entrainment_speed_m_s + 0.5 * c.sliding_speed_m_s;
     in.speed_2_m_s = c.entrainment_speed_m_s - 0.5 * c.sliding_speed_m_s;
+    if (!gap.empty()) {
+        gap.validate();
+        require(base_.profile.empty(), "AxisGapProfile: the contact model's input has a surface profile of its own; "
+                                       "expected one of the two");
+        in.profile = ridge_profile(in, grid_, gap);
+    }
     return in;
 }
 
@@ -54,8 +121,8 @@ double NumericalPointContact::distance(const tribology::ContactConditions& c, co
                      std::abs(c.entrainment_angle_rad - e.entrainment_angle_rad) / warm_.max_angle_change_rad});
 }
 
-PointContactResult NumericalPointContact::solve(const tribology::ContactConditions& c) const {
-    const PointContactInput in = input_for(c);
+PointContactResult NumericalPointContact::solve(const tribology::ContactConditions& c, const AxisGapProfile& gap) const {
+    const PointContactInput in = input_for(c, gap);
     std::shared_ptr<const PointContactState> start;
     bool enabled = false;
     {
@@ -113,7 +180,12 @@ PointContactResult NumericalPointContact::solve(const tribology::ContactConditio
 }
 
 tribology::ContactResponse NumericalPointContact::evaluate(const tribology::ContactConditions& c) const {
-    const PointContactResult r = solve(c);
+    return evaluate(c, AxisGapProfile{});
+}
+
+tribology::ContactResponse NumericalPointContact::evaluate(const tribology::ContactConditions& c,
+                                                           const AxisGapProfile& gap) const {
+    const PointContactResult r = solve(c, gap);
     tribology::ContactResponse out;
     out.central_film_m = r.central_film_m;
     out.minimum_film_m = r.minimum_film_m;

@@ -24,6 +24,13 @@ std::vector<tribology::ContactResponse> evaluate_along_path(const tribology::Con
                                                             const std::vector<tribology::ContactConditions>& conditions,
                                                             unsigned threads,
                                                             const std::function<void(std::size_t, std::size_t)>& progress) {
+    return evaluate_along_path(conditions, threads, [&](std::size_t i) { return model.evaluate(conditions[i]); }, progress);
+}
+
+std::vector<tribology::ContactResponse> evaluate_along_path(
+    const std::vector<tribology::ContactConditions>& conditions, unsigned threads,
+    const std::function<tribology::ContactResponse(std::size_t)>& evaluate,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<tribology::ContactResponse> out(conditions.size());
     std::function<void(std::size_t, std::size_t)> report;
@@ -33,7 +40,7 @@ std::vector<tribology::ContactResponse> evaluate_along_path(const tribology::Con
         conditions.size(), threads,
         [&](std::size_t i) {
             try {
-                out[i] = model.evaluate(conditions[i]);
+                out[i] = evaluate(i);
             } catch (const InputError& e) {
                 throw InputError(where(i, conditions[i]) + e.what());
             } catch (const SolverError& e) {

@@ -27,6 +27,12 @@ const geometry::SpurMesh& transverse_geometry(const DoubleHelicalPlanetaryModel&
     return type == DoubleHelicalMesh::SunPlanet ? m.sun_planet_transverse : m.ring_planet_transverse;
 }
 
+std::array<double, 2> relative_speeds_rad_s(const DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type) {
+    const double ws = m.speed_rad_s[0], wr = m.speed_rad_s[1], wc = m.speed_rad_s[2], wp = m.planet_speed_rad_s;
+    return type == DoubleHelicalMesh::SunPlanet ? std::array<double, 2>{ws - wc, wp - wc}
+                                                : std::array<double, 2>{wp - wc, wr - wc};
+}
+
 std::vector<double> path_positions(const DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type, int count) {
     require(count >= 1, "positions: expected at least 1, got " + std::to_string(count));
     const double g = transverse_geometry(m, type).path_length_m();
@@ -92,17 +98,14 @@ PathConditions path_conditions(const DoubleHelicalPlanetaryModel& m, DoubleHelic
             "path conditions: wear curvature needs one value per position (" + std::to_string(n) + ")");
     require(ellipse_ratio > 0, "ellipse ratio: expected > 0");
     const auto& g = transverse_geometry(m, type);
-    const double ws = m.speed_rad_s[0], wr = m.speed_rad_s[1], wc = m.speed_rad_s[2], wp = m.planet_speed_rad_s;
-    // speeds relative to the carrier, gear 1 first (sun or planet)
-    const double w1 = type == DoubleHelicalMesh::SunPlanet ? ws - wc : wp - wc;
-    const double w2 = type == DoubleHelicalMesh::SunPlanet ? wp - wc : wr - wc;
+    const auto [w1, w2] = relative_speeds_rad_s(m, type);
     const double cb = std::cos(m.base_helix_angle_rad);
     PathConditions pc;
     pc.load_N = load_N;
     for (size_t i = 0; i < n; ++i) {
         const auto u = g.surface_speeds_m_s(x_m[i], std::abs(w1), std::abs(w2));
         double rx = g.reduced_radius_m(x_m[i]) / cb;
-        if (!wear_curvature_per_m.empty())  // gap h = x^2 / 2R + e(x): 1/R' = 1/R + e''
+        if (!wear_curvature_per_m.empty() && wear_curvature_per_m[i] != 0.0)  // gap h = s^2 / 2R + kappa s^2 / 2: 1/R' = 1/R + kappa
             rx = 1.0 / std::max(1.0 / rx + wear_curvature_per_m[i], 0.05 / rx);
         pc.radius_x_m.push_back(rx);
         pc.radius_y_m.push_back(ellipse_ratio * rx);

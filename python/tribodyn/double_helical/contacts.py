@@ -40,8 +40,9 @@ def path_loads(ds, model, mesh_type: str, x: np.ndarray) -> dict:
 def path_conditions(model, mesh_type: str, x: np.ndarray, load_N: np.ndarray, ellipse_ratio: float,
                     wear_curvature=None) -> dict:
     """Contact conditions of the tooth pairs at path positions x [m]: normal-plane radii (Rx from the
-    transverse involute radii / cos(beta_b), corrected by the worn profile's curvature e''(x) [1/m] when
-    given), entrainment and sliding speeds relative to the carrier, entrainment angle beta_b."""
+    transverse involute radii / cos(beta_b), corrected by the worn flanks' gap curvature [1/m] along the Rx
+    axis when given: wear.WearState.curvature), entrainment and sliding speeds relative to the carrier,
+    entrainment angle beta_b."""
     curvature = [] if wear_curvature is None else np.asarray(wear_curvature, dtype=float)
     return _core.double_helical_path_conditions(model, mesh_type, np.asarray(x, dtype=float),
                                                 np.asarray(load_N, dtype=float), float(ellipse_ratio), curvature)
@@ -122,8 +123,19 @@ def contact_model(data, kind: str | None = None, roughness_m: float | None = Non
     return _core.NumericalPointContact(_core.parse_ehl_contact_case(text, f"{data.source_name} [tribology]"))
 
 
-def evaluate(model, conditions: dict, x: np.ndarray, threads: int = 0):
-    """Evaluate a contact model at every position (C++ threads): an xarray.Dataset along `position`."""
+def uses_wear_profile(data, model) -> bool:
+    """True when the worn flanks enter `model`'s gap as the profile itself (a numerical contact with
+    tribology.wear_gap = "profile"); else as the curvature correction of Rx (the analytical model has no gap)."""
+    mode = data.tribology["wear_gap"]
+    if mode not in ("profile", "curvature"):
+        raise _core.InputError(f"{data.source_name}: tribology.wear_gap: expected 'profile' or 'curvature', got {mode!r}")
+    return mode == "profile" and isinstance(model, _core.NumericalPointContact)
+
+
+def evaluate(model, conditions: dict, x: np.ndarray, threads: int = 0, gap_profiles=None):
+    """Evaluate a contact model at every position (C++ threads): an xarray.Dataset along `position`.
+    gap_profiles: the worn flanks' gap per position (wear.WearState.gap_profiles; numerical model only)."""
     keys = ("load_N", "radius_x_m", "radius_y_m", "entrainment_speed_m_s", "sliding_speed_m_s",
             "entrainment_angle_rad")
-    return evaluate_path(model, threads=threads, coords={"path_position": x}, **{k: conditions[k] for k in keys})
+    return evaluate_path(model, threads=threads, coords={"path_position": x}, gap_profiles=gap_profiles,
+                         **{k: conditions[k] for k in keys})

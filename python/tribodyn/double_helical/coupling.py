@@ -55,7 +55,8 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
     """Run the coupled iteration at the model's operating point.
 
     contact: a ContactModel (contacts.contact_model). wear: a wear.WearState whose flank depths enter the
-    profile deviation and the contact radii. start_mu: friction per mesh type from a neighbouring solution
+    profile deviation and the contact: the gap of a numerical model as the profile itself, or the radii through
+    its curvature (tribology.wear_gap; the analytical model: always the curvature). start_mu: friction per mesh type from a neighbouring solution
     (warm start); default: the analytical model at the loads of a frictionless run (the contact model itself
     if it is an AnalyticalPointContact: iteration 2 may then converge). fixed_mu: a constant
     coefficient (the boundary-lubrication state): one dynamics run, no iteration. progress(n): called per
@@ -94,15 +95,18 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
         conditions, results = {}, {}
         if fixed_mu is None:
             for n in names:
-                curvature = wear.curvature(n, x[n]) if wear is not None else None
-                conditions[n] = contacts.path_conditions(model, n, x[n], loads[n]["w_mean"].mean(axis=0),
-                                                         t["ellipse_ratio"], curvature)
-                conditions[n]["line_load_N_m"] = q[n]
                 if analytical_start and k == 1 and start is None:
                     model_k = contacts.contact_model(data, "analytical", wear.roughness if wear else None)
                 else:
                     model_k = contact
-                results[n] = contacts.evaluate(model_k, conditions[n], x[n], threads=threads)
+                # The worn flanks: the profile in a numerical gap (tribology.wear_gap), else its curvature in Rx.
+                profile = wear is not None and contacts.uses_wear_profile(data, model_k)
+                curvature = wear.curvature(model, n, x[n]) if wear is not None and not profile else None
+                conditions[n] = contacts.path_conditions(model, n, x[n], loads[n]["w_mean"].mean(axis=0),
+                                                         t["ellipse_ratio"], curvature)
+                conditions[n]["line_load_N_m"] = q[n]
+                gaps = wear.gap_profiles(model, n, x[n]) if profile else None
+                results[n] = contacts.evaluate(model_k, conditions[n], x[n], threads=threads, gap_profiles=gaps)
         # How far the friction used in this run is from what the contact model returns at its loads (a
         # diagnostic: the iteration ends on the load change, which hardly depends on mu).
         friction_change = (np.nan if fixed_mu is not None else

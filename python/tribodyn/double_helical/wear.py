@@ -59,15 +59,22 @@ class WearState:
             out[path] = np.interp(x[path], self.x[path], self.depth(pair[0]) + self.depth(pair[1]))
         return out
 
-    def curvature(self, path: str, x: np.ndarray) -> np.ndarray:
-        """Curvature e''(x) [1/m] of the worn profile pair (second differences, zero at the ends): the gap
-        change the contact radii see."""
-        e = self.profile_deviation({path: x})[path]
-        out = np.zeros_like(e)
-        if x.size >= 3:
-            h = np.diff(x)
-            out[1:-1] = 2 * ((e[2:] - e[1:-1]) / h[1:] - (e[1:-1] - e[:-2]) / h[:-1]) / (h[1:] + h[:-1])
-        return out
+    def _flank_table(self, path: str, x: np.ndarray):
+        if not np.array_equal(np.asarray(x, dtype=float), np.asarray(self.x[path], dtype=float)):
+            raise _core.InputError(f"wear state: the contact positions of {path} are not the wear table's")
+        (_, first), (_, second) = sorted((surface, f) for f, p, surface in FLANKS if p == path)
+        return self.x[path], self.depth(first), self.depth(second)
+
+    def curvature(self, model, path: str, x: np.ndarray) -> np.ndarray:
+        """Curvature [1/m] along the Rx axis of the worn flanks' gap at the positions x (the wear table's): the
+        Rx correction 1/Rx' = 1/Rx + kappa of the curvature option and of the analytical model
+        (studies/double_helical_wear_gap.hpp: the flank arc runs slower than the path, k_f = v / u_f)."""
+        return _core.double_helical_wear_gap_curvature(model, path, *self._flank_table(path, x))
+
+    def gap_profiles(self, model, path: str, x: np.ndarray) -> list:
+        """The worn flanks' gap change along the Rx axis at each position x (the wear table's): per position
+        None (no gap change) or (s_m, gap_m), the gap_profiles of contacts.evaluate."""
+        return _core.double_helical_wear_gap_profiles(model, path, *self._flank_table(path, x))
 
     def step(self, point, model, stage: dict, sun_cycles: float) -> None:
         """Adds one update step of `sun_cycles` sun revolutions at the loads and speeds of a coupled point."""

@@ -11,6 +11,10 @@
 // load); else, or when the warm solve fails, it solves cold. The result equals a cold solve within the
 // solver's tolerances, not bit for bit; with several threads the state a solve starts from can depend on their
 // timing (see docs/ehl.md "Warm start").
+//
+// Gap profile (AxisGapProfile): an evaluation may add a gap change along the contact's Rx principal axis (a worn
+// tooth profile: docs/double_helical.md "Wear in the EHL gap"); it becomes the solver's SurfaceProfile over the
+// domain of that contact. The warm start ignores it (a state solved with another profile is only a start).
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -20,6 +24,19 @@
 #include "tribodyn/tribology/contact_model.hpp"
 
 namespace tribodyn::ehl {
+
+/// A gap change along the Rx principal axis of a contact [m], constant across it (a ridge): gap_m[i] at s_m[i]
+/// (increasing), positive where material is missing (the gap opens), linear between the nodes and the end
+/// values beyond. s is measured from the Hertz centre along the Rx axis, positive in the sense in which the
+/// entrainment crosses it: at the solver's point (x, y) (x along the entrainment, the Rx axis at the entrainment
+/// angle theta to it, gap_curvature's convention) s = x cos(theta) - y sin(theta). Empty: no change.
+struct AxisGapProfile {
+    std::vector<double> s_m, gap_m;
+    bool empty() const { return gap_m.empty(); }
+    /// InputError naming the field unless the nodes are >= 2, increasing and finite with one gap each.
+    void validate() const;
+    double at(double s_m) const;
+};
 
 /// When a stored state may start a new evaluation. A state qualifies when every change is within its limit;
 /// the nearest qualifying state (largest change relative to its limit) is used. Defaults: the coupled
@@ -57,14 +74,22 @@ public:
                           WarmStartOptions warm_start = {});
     NumericalPointContact(const NumericalPointContact& other);
     tribology::ContactResponse evaluate(const tribology::ContactConditions& c) const override;
+    /// The same with a gap change along the Rx axis (empty: evaluate(c)).
+    tribology::ContactResponse evaluate(const tribology::ContactConditions& c, const AxisGapProfile& gap) const;
     /// The full solver result of one evaluation (with the warm start as evaluate()).
-    PointContactResult solve(const tribology::ContactConditions& c) const;
+    PointContactResult solve(const tribology::ContactConditions& c, const AxisGapProfile& gap = {}) const;
     std::string name() const override;
-    /// The solver input the conditions map to (exposed for tests and diagnostics).
-    PointContactInput input_for(const tribology::ContactConditions& c) const;
+    /// The solver input the conditions map to (exposed for tests and diagnostics). A non-empty gap becomes
+    /// in.profile: sampled at spacing l/32 (l the Hertz half-width along the entrainment; at most 2049 nodes per
+    /// axis) over the solver's domain (domain_extent) and one half-width beyond; InputError if the base input
+    /// has a profile of its own.
+    PointContactInput input_for(const tribology::ContactConditions& c, const AxisGapProfile& gap = {}) const;
 
     const WarmStartOptions& warm_start_options() const { return warm_; }
     void set_warm_start(bool enabled);
+    /// New limits and capacity (InputError as the constructor's); the stored states stay (the oldest beyond the
+    /// capacity are dropped at the next store).
+    void set_warm_start_options(const WarmStartOptions& options);
     /// Drops the stored states and zeroes the statistics.
     void clear_warm_start();
     WarmStartStatistics warm_start_statistics() const;

@@ -17,4 +17,11 @@ std::vector<tribology::ContactResponse> evaluate_along_path(
     const tribology::ContactModel& model, const std::vector<tribology::ContactConditions>& conditions,
     unsigned threads, const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The same with a per-position evaluation: evaluate(i) is the response at conditions[i] (e.g. a model with a gap
+/// profile of its own at each position); the conditions name a failing position.
+std::vector<tribology::ContactResponse> evaluate_along_path(
+    const std::vector<tribology::ContactConditions>& conditions, unsigned threads,
+    const std::function<tribology::ContactResponse(std::size_t)>& evaluate,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 }  // namespace tribodyn::studies

@@ -40,6 +40,10 @@ struct DoubleHelicalTribology {
     bool ehl_size_by_minor_axis = false, ehl_adaptive_load_relaxation = false;
     int ehl_max_cycles_per_level = 12;
     bool contact_maps = true;                 ///< numerical EHL maps at the nominal point's most loaded position
+    /// How the worn flanks enter the numerical EHL gap: "profile" (the gap change along the Rx axis,
+    /// double_helical_wear_gap.hpp) or "curvature" (its curvature as a correction of Rx; the analytical model
+    /// always uses the curvature: it has no gap).
+    std::string wear_gap = "profile";
 };
 
 struct DoubleHelicalWear {

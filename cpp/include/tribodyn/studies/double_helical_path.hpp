@@ -3,6 +3,7 @@
 // Python coordinator (tribodyn.double_helical) and tribodyn-run: the sampled positions, the tooth-pair loads
 // from a dynamics record, the contact conditions of the crowned teeth, the thermal profile deviation, and
 // the friction / deviation tables set back into the model. docs/double_helical.md ("The coupled study").
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ DoubleHelicalMesh mesh_type_from_name(const std::string& name);
 std::vector<dynamics::GearMesh*> meshes_of(const dynamics::DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type);
 const geometry::SpurMesh& transverse_geometry(const dynamics::DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type);
 
+/// Angular speeds of the mesh type's gear 1 and gear 2 relative to the carrier [rad/s] (sun and planet, or
+/// planet and ring).
+std::array<double, 2> relative_speeds_rad_s(const dynamics::DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type);
+
 /// `count` path positions [m]: the centres of equal bins of the path of contact.
 std::vector<double> path_positions(const dynamics::DoubleHelicalPlanetaryModel& m, DoubleHelicalMesh type, int count);
 
@@ -40,9 +45,9 @@ PathLoads path_loads(const dynamics::ContactLines& lines, const std::vector<doub
                      const std::vector<double>& cycle, const std::vector<double>& x_m);
 
 /// Contact conditions of the tooth pairs at path positions: Rx from the transverse involute radii /
-/// cos(beta_b) (normal section), corrected by a worn profile's curvature e''(x) [1/m] when given
-/// (1/R' = 1/R + e'', at least R/20), Ry = ellipse_ratio Rx, speeds relative to the carrier, entrainment
-/// at beta_b to the Rx axis.
+/// cos(beta_b) (normal section), corrected by the worn flanks' gap curvature kappa [1/m] along the Rx axis when
+/// given (1/R' = 1/R + kappa, at least R/20; kappa from wear_gap_curvature, double_helical_wear_gap.hpp),
+/// Ry = ellipse_ratio Rx, speeds relative to the carrier, entrainment at beta_b to the Rx axis.
 struct PathConditions {
     std::vector<double> load_N, radius_x_m, radius_y_m, entrainment_speed_m_s, sliding_speed_m_s,
         entrainment_angle_rad, surface_speed_1_m_s, surface_speed_2_m_s;
