@@ -112,7 +112,8 @@ void expose_model_double_helical(py::module_& m) {
                                 "ehl_size_by_minor_axis"_a = t.ehl_size_by_minor_axis,
                                 "ehl_adaptive_load_relaxation"_a = t.ehl_adaptive_load_relaxation,
                                 "ehl_max_cycles_per_level"_a = t.ehl_max_cycles_per_level,
-                                "contact_maps"_a = t.contact_maps, "wear_gap"_a = t.wear_gap);
+                                "contact_maps"_a = t.contact_maps, "wear_gap"_a = t.wear_gap,
+                                "ehl_path_continuation"_a = t.ehl_path_continuation);
             })
         .def_property_readonly("wear", [](const DoubleHelicalCase& c) {
                 py::list stages;

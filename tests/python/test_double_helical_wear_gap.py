@@ -243,7 +243,8 @@ def test_the_coupled_iteration_puts_the_profile_in_a_numerical_gap_and_the_curva
     evaluate = contacts.evaluate
 
     def spy(model, conditions, x_, threads=0, gap_profiles=None):
-        seen.append((type(model).__name__, gap_profiles, np.array(conditions["radius_x_m"])))
+        path = "sun_planet" if np.array_equal(x_, x["sun_planet"]) else "ring_planet"
+        seen.append((type(model).__name__, gap_profiles, np.array(conditions["radius_x_m"]), path))
         return evaluate(model, conditions, x_, threads=threads, gap_profiles=gap_profiles)
 
     monkeypatch.setattr(contacts, "evaluate", spy)
@@ -253,10 +254,43 @@ def test_the_coupled_iteration_puts_the_profile_in_a_numerical_gap_and_the_curva
     for d, profile in ((data, True), (dh_model.parse_data(curvature_text, "curvature data"), False)):
         seen.clear()
         coupling.couple(d, dh_model.build(d), isothermal(d, levels=3), wear=state, threads=1)
-        start, numerical = seen[0], [s for s in seen[2:] if s[0] == "NumericalPointContact"]
+        start = next(s for s in seen if s[3] == "sun_planet")
+        sun = [s for s in seen if s[0] == "NumericalPointContact" and s[3] == "sun_planet"]
         assert start[0] == "AnalyticalPointContact" and start[1] is None and not np.allclose(start[2], unworn)
-        sun = numerical[0::2]  # sun_planet, ring_planet alternate
         assert sun and all((s[1] is not None) == profile for s in sun)
         assert all(np.array_equal(s[2], unworn) == profile for s in sun)
         if profile:
             assert any(g is not None for g in sun[0][1])
+
+
+def test_path_continuation_starts_each_position_from_the_previous_one_with_the_cold_films(data, m):
+    # tribology.ehl_path_continuation: each path's positions in order on one thread, each warm-started from the
+    # previous position's state (the limits widened to PATH_CONTINUATION_LIMITS). The reference: the same
+    # positions solved cold. Both stop on the same tests (algebraic error < 1/4 of the change from the coarser
+    # grid), so they agree within that: 1 % asked, 2.2e-4 measured here (isothermal 129 x 145).
+    assert data.tribology["ehl_path_continuation"]  # the schema's default
+    x = {p: contacts.positions(m, p, 3) for p in ("sun_planet", "ring_planet")}
+    c = {p: contacts.path_conditions(m, p, x[p], np.full(3, LOAD_N), data.tribology["ellipse_ratio"]) for p in x}
+    cold_model = isothermal(data)
+    cold = {p: contacts.evaluate(cold_model, c[p], x[p], threads=1) for p in x}
+    warm_model = isothermal(data)
+    warm_model.warm_start = True
+    warm_model.warm_start_limits = contacts.PATH_CONTINUATION_LIMITS
+    assert contacts.path_continuation(data, warm_model)
+    warm = contacts.evaluate_paths(data, warm_model, c, x)
+    stats = warm_model.warm_start_statistics
+    assert (stats["cold"], stats["warm"], stats["fallbacks"]) == (2, 4, 0)  # one cold start per path
+    assert stats["stored"] == 6  # a neighbour's state is kept for the neighbour (measured: films within 2.2e-4)
+    for p in x:
+        for k in ("central_film_m", "minimum_film_m"):
+            np.testing.assert_allclose(warm[p][k].values, cold[p][k].values, rtol=0.01)
+    # the next coupled iteration (loads +2 %): every position from its own state, which it replaces
+    again = {p: dict(c[p], load_N=1.02 * c[p]["load_N"]) for p in x}
+    contacts.evaluate_paths(data, warm_model, again, x)
+    stats = warm_model.warm_start_statistics
+    assert (stats["cold"], stats["warm"], stats["stored"]) == (2, 10, 6)
+    # the data's model gets the limits when the key is on, the defaults when it is off
+    assert contacts.contact_model(data, "numerical").warm_start_limits["sliding"] == contacts.PATH_CONTINUATION_LIMITS["sliding"]
+    off = dh_model.parse_data(data.text.replace("[tribology]\n", "[tribology]\nehl_path_continuation = false\n", 1), "off")
+    assert contacts.contact_model(off, "numerical").warm_start_limits["sliding"] == 0.05
+    assert not contacts.path_continuation(off, contacts.contact_model(off, "numerical"))

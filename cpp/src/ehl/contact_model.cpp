@@ -121,6 +121,16 @@ double NumericalPointContact::distance(const tribology::ContactConditions& c, co
                      std::abs(c.entrainment_angle_rad - e.entrainment_angle_rad) / warm_.max_angle_change_rad});
 }
 
+namespace {
+/// The same tooth contact at another load: radii, speeds and entrainment angle equal (to rounding).
+bool same_contact(const tribology::ContactConditions& a, const tribology::ContactConditions& b) {
+    const auto equal = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)); };
+    return equal(a.radius_x_m, b.radius_x_m) && equal(a.radius_y_m, b.radius_y_m) &&
+           equal(a.entrainment_speed_m_s, b.entrainment_speed_m_s) && equal(a.sliding_speed_m_s, b.sliding_speed_m_s) &&
+           equal(a.entrainment_angle_rad, b.entrainment_angle_rad);
+}
+}  // namespace
+
 PointContactResult NumericalPointContact::solve(const tribology::ContactConditions& c, const AxisGapProfile& gap) const {
     const PointContactInput in = input_for(c, gap);
     std::shared_ptr<const PointContactState> start;
@@ -166,10 +176,13 @@ PointContactResult NumericalPointContact::solve(const tribology::ContactConditio
             static_cast<std::size_t>(r.thermal_iterations);
         (r.warm_started ? stats_.warm_seconds : stats_.cold_seconds) += r.solve_seconds;
         if (!state) return r;
-        // The new state replaces the one it started from (the same contact moved on); then the oldest
-        // beyond the capacity is dropped.
+        // The new state replaces the one it started from when that was the same contact moved on (the same radii,
+        // speeds and angle: only the load changed, as between coupled iterations); a neighbouring contact it
+        // started from (path continuation) is kept for its own next solve. Then the oldest beyond the capacity
+        // is dropped.
         if (start)
-            entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.state == start; }),
+            entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                          [&](const Entry& e) { return e.state == start && same_contact(c, e.conditions); }),
                            entries_.end());
         entries_.push_back(Entry{c, std::move(state), ++clock_});
         while (entries_.size() > warm_.capacity)

@@ -111,6 +111,7 @@ std::vector<KeySpec> make_schema() {
         k::flag("tribology.ehl_size_by_minor_axis", "refine the EHL grid until the two minima hold (else an error)", "false"),
         k::flag("tribology.ehl_adaptive_load_relaxation", "EHL: scale the film-constant step at gear loads", "false"),
         k::integer("tribology.ehl_max_cycles_per_level", "EHL multigrid cycles allowed per grid", "12", 1, 200),
+        k::flag("tribology.ehl_path_continuation", "numerical EHL: solve each path's positions in order, each started from the previous one's state", "true"),
         k::choice("tribology.wear_gap", "how the worn flanks enter the numerical EHL gap: the profile itself, or its curvature as an Rx correction (the analytical model: always the curvature)", "\"profile\"", {"profile", "curvature"}),
         k::flag("tribology.contact_maps", "pressure / film / temperature maps of the most loaded contact (numerical EHL)", "true"),
         k::flag("wear.enabled", "run the wear update steps", "true"),
@@ -302,6 +303,7 @@ DoubleHelicalCase read_double_helical_case(io::CaseReader& r) {
     t.ehl_max_cycles_per_level = I("tribology.ehl_max_cycles_per_level");
     t.contact_maps = B("tribology.contact_maps");
     t.wear_gap = S("tribology.wear_gap");
+    t.ehl_path_continuation = B("tribology.ehl_path_continuation");
 
     auto& w = c.wear;
     w.enabled = B("wear.enabled");

@@ -120,7 +120,10 @@ def contact_model(data, kind: str | None = None, roughness_m: float | None = Non
     if kind != "numerical":
         raise _core.InputError(f"contact model: expected 'numerical' or 'analytical', got {kind!r}")
     text = ehl_case_text(data, sigma, data.tribology["mixed"] if mixed is None else mixed)
-    return _core.NumericalPointContact(_core.parse_ehl_contact_case(text, f"{data.source_name} [tribology]"))
+    model = _core.NumericalPointContact(_core.parse_ehl_contact_case(text, f"{data.source_name} [tribology]"))
+    if data.tribology["ehl_path_continuation"]:
+        model.warm_start_limits = PATH_CONTINUATION_LIMITS
+    return model
 
 
 def uses_wear_profile(data, model) -> bool:
@@ -130,6 +133,32 @@ def uses_wear_profile(data, model) -> bool:
     if mode not in ("profile", "curvature"):
         raise _core.InputError(f"{data.source_name}: tribology.wear_gap: expected 'profile' or 'curvature', got {mode!r}")
     return mode == "profile" and isinstance(model, _core.NumericalPointContact)
+
+
+# Warm-start limits of the path continuation (tribology.ehl_path_continuation): wide enough for the neighbouring
+# position of a path (sliding ~0.15-0.3 u_m apart, Rx 3-15 %, the pair load up to ~40 % near the path's ends;
+# benchmarks/double_helical/results_path_continuation.txt); the same contact in the next iteration stays nearer.
+PATH_CONTINUATION_LIMITS = {"load": 0.7, "radius": 0.4, "speed": 0.4, "sliding": 1.5}
+
+
+def path_continuation(data, model) -> bool:
+    """True when the positions of each path are solved in order, each warm-started from the previous one
+    (tribology.ehl_path_continuation; numerical models only)."""
+    return bool(data.tribology["ehl_path_continuation"]) and isinstance(model, _core.NumericalPointContact)
+
+
+def evaluate_paths(data, model, conditions: dict, x: dict, threads: int = 0, gap_profiles: dict | None = None) -> dict:
+    """evaluate() for every path (dict by mesh type). With the path continuation the paths run side by side on
+    their own threads (the C++ releases the GIL), each path's positions in order on one thread, so that each
+    solve finds the previous position's state; otherwise one path after the other on `threads` C++ threads."""
+    gaps = gap_profiles or {}
+    if not path_continuation(data, model):
+        return {n: evaluate(model, conditions[n], x[n], threads=threads, gap_profiles=gaps.get(n)) for n in conditions}
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=len(conditions)) as pool:
+        futures = {n: pool.submit(evaluate, model, conditions[n], x[n], 1, gaps.get(n)) for n in conditions}
+        return {n: f.result() for n, f in futures.items()}
 
 
 def evaluate(model, conditions: dict, x: np.ndarray, threads: int = 0, gap_profiles=None):

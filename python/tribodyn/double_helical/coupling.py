@@ -94,19 +94,20 @@ def couple(data, model, contact, *, wear=None, start_mu: dict | None = None, fix
                     max(float(np.max(np.abs(q[n] - previous[n])) / np.max(previous[n])) for n in names))
         conditions, results = {}, {}
         if fixed_mu is None:
+            if analytical_start and k == 1 and start is None:
+                model_k = contacts.contact_model(data, "analytical", wear.roughness if wear else None)
+            else:
+                model_k = contact
+            # The worn flanks: the profile in a numerical gap (tribology.wear_gap), else its curvature in Rx.
+            profile = wear is not None and contacts.uses_wear_profile(data, model_k)
+            gaps = {}
             for n in names:
-                if analytical_start and k == 1 and start is None:
-                    model_k = contacts.contact_model(data, "analytical", wear.roughness if wear else None)
-                else:
-                    model_k = contact
-                # The worn flanks: the profile in a numerical gap (tribology.wear_gap), else its curvature in Rx.
-                profile = wear is not None and contacts.uses_wear_profile(data, model_k)
                 curvature = wear.curvature(model, n, x[n]) if wear is not None and not profile else None
                 conditions[n] = contacts.path_conditions(model, n, x[n], loads[n]["w_mean"].mean(axis=0),
                                                          t["ellipse_ratio"], curvature)
                 conditions[n]["line_load_N_m"] = q[n]
-                gaps = wear.gap_profiles(model, n, x[n]) if profile else None
-                results[n] = contacts.evaluate(model_k, conditions[n], x[n], threads=threads, gap_profiles=gaps)
+                gaps[n] = wear.gap_profiles(model, n, x[n]) if profile else None
+            results = contacts.evaluate_paths(data, model_k, conditions, x, threads=threads, gap_profiles=gaps)
         # How far the friction used in this run is from what the contact model returns at its loads (a
         # diagnostic: the iteration ends on the load change, which hardly depends on mu).
         friction_change = (np.nan if fixed_mu is not None else

@@ -8,7 +8,9 @@
 // Warm start (warm_start.hpp; on by default): the model keeps the converged states of its last solves and
 // starts a new evaluation from the stored state whose conditions are nearest, when they are within
 // WarmStartOptions' limits (the same tooth contact in the next coupled iteration of a study: a few per cent of
-// load); else, or when the warm solve fails, it solves cold. The result equals a cold solve within the
+// load; with wider limits the neighbouring position of a path: path continuation); else, or when the warm solve
+// fails, it solves cold. A new state replaces the one it started from only when that was the same contact (equal
+// radii, speeds and angle), so a path continuation keeps every position's state. The result equals a cold solve within the
 // solver's tolerances, not bit for bit; with several threads the state a solve starts from can depend on their
 // timing (see docs/ehl.md "Warm start").
 //

@@ -44,6 +44,10 @@ struct DoubleHelicalTribology {
     /// double_helical_wear_gap.hpp) or "curvature" (its curvature as a correction of Rx; the analytical model
     /// always uses the curvature: it has no gap).
     std::string wear_gap = "profile";
+    /// Numerical EHL: the positions of each path solved in order, each warm-started from the previous position's
+    /// state (limits widened for it: tribodyn.double_helical.contacts.PATH_CONTINUATION_LIMITS), the two paths
+    /// side by side; false: every position on its own (cold unless the same contact was solved before).
+    bool ehl_path_continuation = true;
 };
 
 struct DoubleHelicalWear {
