@@ -25,6 +25,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
+from tribodyn import _core  # noqa: E402
 from tribodyn.double_helical import contacts, coupling, model as dh_model  # noqa: E402
 
 KEYS = ("load_N", "radius_x_m", "radius_y_m", "entrainment_speed_m_s", "sliding_speed_m_s", "entrainment_angle_rad")
@@ -35,7 +36,11 @@ CONTINUATION = {"load": 0.7, "radius": 0.4, "speed": 0.4, "sliding": 1.5}
 
 def solve(model, c, i):
     t0, p0 = time.perf_counter(), time.process_time()
-    r = model.solve(*(float(c[k][i]) for k in KEYS))
+    try:
+        r = model.solve(*(float(c[k][i]) for k in KEYS))
+    except _core.SolverError as e:  # reported, and the position left out of the comparison
+        print(f"# position {i}: SolverError after {time.perf_counter() - t0:.0f} s: {str(e)[:160]}", flush=True)
+        return None
     return r | {"wall": time.perf_counter() - t0, "cpu": time.process_time() - p0}
 
 
@@ -62,14 +67,17 @@ def main(path="sun_planet", span=None):
     cold = {}
     for i in order:
         cold[i] = solve(cold_model, c, i)
-        print(line("cold", i, x[i], c, cold[i]), flush=True)
+        if cold[i]:
+            print(line("cold", i, x[i], c, cold[i]), flush=True)
     cont_model = contacts.contact_model(data, "numerical")
     cont_model.warm_start_limits = CONTINUATION
     print(f"# continuation limits {cont_model.warm_start_limits}", flush=True)
     cont = {}
     for i in order:
         cont[i] = solve(cont_model, c, i)
-        print(line("continuation", i, x[i], c, cont[i]), flush=True)
+        if cont[i]:
+            print(line("continuation", i, x[i], c, cont[i]), flush=True)
+    order = [i for i in order if cold[i] and cont[i]]
     total = {k: (sum(cold[i][k] for i in order), sum(cont[i][k] for i in order))
              for k in ("cycles_on_finest", "outer_iterations", "wall", "cpu")}
     print("# totals cold / continuation: " + ", ".join(f"{k} {a:.1f} / {b:.1f} (x{a / max(b, 1e-300):.2f})"
