@@ -70,6 +70,17 @@ def test_path_conditions_are_the_involute_kinematics(data):
     np.testing.assert_allclose(c["radius_x_m"], [g.reduced_radius(float(v)) / np.cos(m.base_helix_angle) for v in x],
                                rtol=1e-14)
     np.testing.assert_allclose(c["radius_y_m"], 20.0 * c["radius_x_m"], rtol=1e-15)
+    # Entrainment along the Rx axis (the profile tangent t), from the vectors: in the plane of action (d, e_z) the
+    # flank normal is n = cos(b) d + sin(b) e_z, the contact line l = -sin(b) d + cos(b) e_z. A flank point at
+    # r_b e_r + rho d moves at w (r_b d + rho t); the contact point at a fixed face position at w r_b d. Relative
+    # to it the surface moves at w rho t: no component along l (the Ry axis), so the angle to Rx is 0, not b.
+    b = m.base_helix_angle
+    d, t, ez = np.eye(3)[0], np.eye(3)[1], np.eye(3)[2]
+    n, line = np.cos(b) * d + np.sin(b) * ez, -np.sin(b) * d + np.cos(b) * ez
+    w, rb, rho = 2.0, 0.1, 0.03
+    relative = w * (rb * d + rho * t) - w * rb * d
+    assert abs(relative @ n) < 1e-15
+    np.testing.assert_allclose(c["entrainment_angle_rad"], np.arctan2(relative @ line, relative @ t), atol=1e-15)
     with pytest.raises(tribodyn.InputError, match="mesh type 'sun': expected 'sun_planet' or 'ring_planet'"):
         _core.double_helical_path_conditions(m, "sun", x, np.full(3, 1e4), 20.0)
 

@@ -4,7 +4,8 @@ for parabolic wear, and the limits (no, uniform and linear wear).
 
 Fast: the reduced data (tests/data/double_helical_short.toml) and an isothermal Newtonian smooth contact on a
 coarse grid (4 levels, 16 coarse intervals: 129 x 145 nodes, ~0.8 s a solve), at the data's Ry/Rx = 10 and
-beta_b = 26 deg entrainment, so that the ridge's direction in the solver's frame matters. The grid's accuracy is
+an explicit entrainment angle beta_b = 26 deg (the study's angle is 0 since session 8: the surfaces move along
+the Rx axis relative to the contact), so that the ridge's direction in the solver's frame matters. The grid's accuracy is
 measured, not assumed: the change of each output on 257 x 289 nodes (~9 % of the central film at 2 kN: this
 long ellipse at an angle is under-resolved on 129 nodes; 65 nodes give 35 % less film)."""
 from pathlib import Path
@@ -41,7 +42,11 @@ def isothermal(data, levels=4):
 
 
 def conditions(data, m, x):
-    return contacts.path_conditions(m, PATH, np.atleast_1d(x), np.full(np.size(x), LOAD_N), data.tribology["ellipse_ratio"])
+    """The path conditions with the entrainment at beta_b to the Rx axis (not the study's 0): the ridge along the Rx
+    axis is then oblique in the solver's frame, the case where its direction can be wrong."""
+    c = contacts.path_conditions(m, PATH, np.atleast_1d(x), np.full(np.size(x), LOAD_N), data.tribology["ellipse_ratio"])
+    c["entrainment_angle_rad"] = np.full(np.size(x), m.base_helix_angle)
+    return c
 
 
 def solve(model, c, i=0, radius_x=None, gap=None):

@@ -111,7 +111,11 @@ PathConditions path_conditions(const DoubleHelicalPlanetaryModel& m, DoubleHelic
         pc.radius_y_m.push_back(ellipse_ratio * rx);
         pc.entrainment_speed_m_s.push_back(0.5 * (u[0] + u[1]));
         pc.sliding_speed_m_s.push_back(u[0] - u[1]);
-        pc.entrainment_angle_rad.push_back(m.base_helix_angle_rad);
+        // Relative to the contact at a fixed face position both surfaces move along the profile tangent t,
+        // which is the Rx axis (their common velocity along the contact line is the contact point's own
+        // motion), so the entrainment is along Rx: angle 0, not beta_b (docs/double_helical.md, "Geometry
+        // of the tooth contact"; docs/status.md, issue 10).
+        pc.entrainment_angle_rad.push_back(0.0);
         pc.surface_speed_1_m_s.push_back(u[0]);
         pc.surface_speed_2_m_s.push_back(u[1]);
     }
