@@ -149,6 +149,11 @@ def _maps(ds, outdir):
     axes = np.atleast_1d(axes)
     # The solver's coordinates are x / a, y / a (a the Hertz half-width along x): drawn in mm.
     a_mm = ds.attrs.get("map_hertz_half_width_x", float("nan")) * 1e3
+    # A long ellipse (the aligned tooth contact: the domain ~8x taller than wide) at equal scales leaves slivers
+    # of panels: x is then stretched, and the label says by how much.
+    box = 1.25  # panel height / width when stretched
+    stretch = float(np.ptp(ds.map_y.values) / max(np.ptp(ds.map_x.values), 1e-30))
+    x_label = "x along the entrainment [mm]" + (f" (x scale {stretch / box:.0f}x the y scale)" if stretch > 3 else "")
     hc = ds.attrs.get("map_central_film", float(ds.map_film.min()) if "map_film" in ds else 1.0)
     hmin = ds.attrs.get("map_minimum_film", 0.5 * hc)
     scale = {"map_pressure": (1e-9, "pressure [GPa]", None),
@@ -160,9 +165,12 @@ def _maps(ds, outdir):
         vmin, vmax = limits if limits else (None, None)
         im = ax.pcolormesh(ds.map_x * a_mm, ds.map_y * a_mm, ds[v] * k, shading="auto", vmin=vmin, vmax=vmax)
         fig.colorbar(im, ax=ax, label=label, extend="max" if limits else "neither")
-        ax.set_xlabel("x along the entrainment [mm]")
+        ax.set_xlabel(x_label)
         ax.set_ylabel("y [mm]")
-        ax.set_aspect("equal")
+        if stretch <= 3:
+            ax.set_aspect("equal")
+        else:
+            ax.set_box_aspect(box)
     grid = ds.attrs.get("map_grid", "")
     change = ds.attrs.get("map_grid_change_central")
     note = f"; {grid} grid, central film {hc * 1e9:.0f} nm" + (
